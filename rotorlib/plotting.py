@@ -1,0 +1,96 @@
+"""Deterministic figure output: the same figure gives the same PNG and SVG bytes on every run.
+
+Matplotlib writes the date and its version into SVG and PNG metadata and salts SVG ids at random;
+:func:`savefig` removes the metadata, fixes ``svg.hashsalt`` and writes each file atomically
+(a temporary file in the same folder, then ``os.replace``), so an interrupted run leaves either the
+old file or the new one, never half of one.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Iterable
+
+import matplotlib
+
+matplotlib.use("Agg", force=False)
+import matplotlib.pyplot as plt  # noqa: E402
+
+__all__ = ["STYLE", "repo_path", "savefig", "style"]
+
+#: rcParams every figure of the project is drawn with.
+STYLE: dict[str, object] = {
+    "svg.hashsalt": "rotorlib",
+    "svg.fonttype": "path",
+    "figure.dpi": 100,
+    "savefig.dpi": 110,
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "figure.constrained_layout.use": True,
+}
+
+_METADATA = {
+    "png": {"Software": None},
+    "svg": {"Date": None, "Creator": None, "Format": None, "Type": None},
+    "pdf": {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": None},
+}
+
+
+def style() -> "matplotlib.rc_context":
+    """Context manager applying :data:`STYLE` (``with rotorlib.plotting.style(): ...``)."""
+    return matplotlib.rc_context(STYLE)
+
+
+def repo_path(path: str | os.PathLike[str] = ".") -> Path:
+    """``path`` resolved against the repository root when it is relative.
+
+    The root is the nearest folder, from the current directory upwards, holding this project's
+    ``pyproject.toml``; notebooks run from ``notebooks/`` and papermill runs from anywhere in the
+    checkout, and both write to the same ``figures/``.  Outside a checkout the current directory is
+    used.
+    """
+    path = Path(path)
+    if path.is_absolute():
+        return path
+    here = Path.cwd().resolve()
+    for folder in (here, *here.parents):
+        candidate = folder / "pyproject.toml"
+        if candidate.is_file() and 'name = "rotorlib"' in candidate.read_text(encoding="utf-8"):
+            return folder / path
+    return here / path
+
+
+def savefig(fig: "matplotlib.figure.Figure", stem: str | os.PathLike[str],
+            formats: Iterable[str] = ("png", "svg")) -> list[Path]:
+    """Save ``fig`` as ``stem.<fmt>`` for each format, byte-for-byte reproducibly and atomically.
+
+    ``stem`` is resolved with :func:`repo_path`; missing folders are created.  Returns the paths
+    written.
+    """
+    stem = repo_path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    written = []
+    with matplotlib.rc_context({"svg.hashsalt": STYLE["svg.hashsalt"]}):
+        for fmt in formats:
+            if fmt not in _METADATA:
+                raise ValueError(f"format={fmt!r} is not allowed; choose from {tuple(_METADATA)}")
+            target = stem.with_name(f"{stem.name}.{fmt}")
+            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+            try:
+                with os.fdopen(fd, "wb") as fh:
+                    fig.savefig(fh, format=fmt, metadata=_METADATA[fmt])
+                os.chmod(tmp, 0o644)
+                os.replace(tmp, target)
+            except BaseException:
+                Path(tmp).unlink(missing_ok=True)
+                raise
+            written.append(target)
+    return written
+
+
+def close(fig: "matplotlib.figure.Figure") -> None:
+    """Close ``fig`` (notebooks display it first when run interactively)."""
+    plt.close(fig)
