@@ -1,0 +1,278 @@
+"""Tests of rotorlib.simulation: exact discretisation against the analytic references."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.signal
+
+import rotorlib
+from rotorlib.discretise import state_space_stack
+from rotorlib.matrices import System
+from rotorlib.modal import modes
+from rotorlib.response import frequency_response, noise_covariance
+from rotorlib.simulation import _stationary_modal, case_seed, run_batch, simulate
+from rotorlib.statespace import state_space
+
+TWO_PI = 2 * np.pi
+
+
+def _fit_cos_sin(t, y, Omega):
+    """Least-squares a cos + b sin at Omega: (amplitude, phase) with y = A cos(Omega t + phase)."""
+    k0 = int(round(t[0] / (t[1] - t[0])))
+    ph = np.mod(np.arange(k0, k0 + t.size) * (Omega * (t[1] - t[0])), TWO_PI)
+    basis = np.column_stack([np.cos(ph), np.sin(ph)])
+    (a, b), *_ = np.linalg.lstsq(basis, y, rcond=None)
+    return math.hypot(a, b), math.atan2(-b, a)
+
+
+def _analytic(system):
+    """q_hat from the receptance of rotorlib.response.frequency_response (input H), [1, -j]."""
+    G = frequency_response(system, [system.speed / TWO_PI], input="H")[0]
+    return G @ np.array([1.0, -1.0j])
+
+
+def _near_resonance(p):
+    s = rotorlib.assemble(p, 60.0)
+    md = modes(s)
+    f = md.damped_hz[md.damped_hz > 5.0][0]  # first lightly damped mode
+    return TWO_PI * f
+
+
+@pytest.mark.parametrize("reading", ["pt-BR", "en"])
+@pytest.mark.parametrize("which", ["table", "resonance", "high"])
+def test_unbalance_steady_state_matches_frequency_response(reading, which):
+    p = rotorlib.Parameters.for_reading(reading)
+    Omega = {"table": 60.0, "resonance": _near_resonance(p), "high": TWO_PI * 120.0}[which]
+    s = rotorlib.assemble(p, Omega)
+    r = simulate(s, duration=10.0, fs=1000.0, noise=False)
+    q_hat = _analytic(s)
+    ref = np.real(np.exp(1j * np.mod(np.arange(r.t.size) * (Omega / 1000.0), TWO_PI))[:, None] * q_hat)
+    for dof in ("y1", "z1", "y2", "z2"):
+        i = s.dof_index(dof)
+        assert np.max(np.abs(r.q[:, i] - ref[:, i])) <= 1e-9 * abs(q_hat[i])
+        amp, phase = _fit_cos_sin(r.t, r.dof(dof), Omega)
+        assert amp == pytest.approx(abs(q_hat[i]), rel=1e-9)
+        assert abs(np.angle(np.exp(1j * (phase - np.angle(q_hat[i]))))) <= 1e-9
+    v_ref = np.real(np.exp(1j * np.mod(np.arange(r.t.size) * (Omega / 1000.0), TWO_PI))[:, None] * (1j * Omega * q_hat))
+    assert np.max(np.abs(r.v - v_ref)) <= 1e-9 * np.max(np.abs(Omega * q_hat))
+
+
+@pytest.mark.parametrize("reading", ["pt-BR", "en"])
+def test_zero_start_matches_exact_transient(reading):
+    """From rest: x(t) = x_ss(t) - e^{A t} x_ss(0), evaluated with scipy.linalg.expm at a few t."""
+    import scipy.linalg
+
+    s = rotorlib.assemble(rotorlib.Parameters.for_reading(reading), _near_resonance(rotorlib.Parameters.for_reading(reading)))
+    r = simulate(s, duration=10.0, fs=1000.0, noise=False, initial="zero")
+    assert np.all(r.q[0] == 0) and np.all(r.v[0] == 0)
+    q_hat = _analytic(s)
+    x_hat = np.concatenate([q_hat, 1j * s.speed * q_hat])
+    A = state_space(s).A
+    scale = np.abs(x_hat)
+    for k in (1, 137, 2500, 9999):
+        t = k / 1000.0
+        ref = np.real(x_hat * np.exp(1j * np.mod(k * s.speed / 1000.0, TWO_PI))) - scipy.linalg.expm(A * t) @ x_hat.real
+        assert np.all(np.abs(r.x[k] - ref) <= 1e-9 * scale), (k, np.max(np.abs(r.x[k] - ref) / scale))
+
+
+def test_modal_and_dense_routes_agree_with_noise():
+    s = rotorlib.assemble(rotorlib.Parameters(), TWO_PI * 40.0)
+    for model in ("zoh", "continuous"):
+        a = simulate(s, duration=2.0, method="modal", seed=3, initial="zero", noise_model=model)
+        b = simulate(s, duration=2.0, method="dense", seed=3, initial="zero", noise_model=model)
+        scale = np.max(np.abs(b.x), axis=0)
+        assert np.all(np.max(np.abs(a.x - b.x), axis=0) <= 1e-9 * scale)
+    # steady start: the dense route draws x0 from scipy's Lyapunov solution, accurate to ~1e-8 only
+    a = simulate(s, duration=2.0, method="modal", seed=3)
+    b = simulate(s, duration=2.0, method="dense", seed=3)
+    assert np.array_equal(a.u, b.u)
+    assert np.all(np.max(np.abs(a.x - b.x), axis=0) <= 1e-6 * np.max(np.abs(b.x), axis=0))
+
+
+def test_zoh_noise_matches_lsim_with_the_same_held_samples():
+    """An independent exact-ZOH integrator (scipy.signal.lsim, interp=False) fed the same u_k."""
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    r = simulate(s, duration=1.0, fs=1000.0, unbalance=False, seed=5)
+    ss = state_space(s)
+    _, y, _ = scipy.signal.lsim((ss.A, ss.B, np.eye(ss.A.shape[0]), np.zeros((ss.A.shape[0], 1))),
+                                r.u, r.t, X0=r.x[0], interp=False)
+    assert np.max(np.abs(y - r.x), axis=0) == pytest.approx(0.0, abs=1e-9 * np.max(np.abs(r.x)))
+    assert np.all(np.max(np.abs(y - r.x), axis=0) <= 1e-8 * np.max(np.abs(r.x), axis=0))
+
+
+def test_held_noise_samples_have_variance_W_fs():
+    W, fs = 2.0e-4, 800.0
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    r = simulate(s, duration=100.0, fs=fs, noise_intensity=W, unbalance=False, seed=11)
+    n = r.u.size
+    # mean of squares of N iid normals: relative standard deviation sqrt(2 / N); 5 sigma
+    assert np.mean(r.u**2) == pytest.approx(W * fs, rel=5 * math.sqrt(2.0 / n))
+
+
+def _autocov_var(Phi, X, N, i):
+    """Exact variance of mean(x_i^2) over one stationary record of N samples."""
+    R = np.empty(N)
+    Pk = X.copy()
+    for k in range(N):
+        R[k] = Pk[i, i]
+        Pk = Phi @ Pk
+    k = np.arange(1, N)
+    return 2.0 / N**2 * (N * R[0] ** 2 + 2.0 * np.sum((N - k) * R[1:] ** 2))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("noise_model", ["zoh", "continuous"])
+def test_noise_variance_matches_lyapunov(noise_model):
+    """Sample variance of every state over 160 independent 4 s stationary records vs Lyapunov."""
+    from rotorlib.discretise import discretise_stack
+
+    fs, N, R = 1000.0, 4000, 160
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    X = noise_covariance(s, fs=fs, noise_model=noise_model)
+    seeds = [np.random.SeedSequence([7, i]) for i in range(R)]
+    out, _ = run_batch([s] * R, N, fs, noise_intensity=s.params.noise_intensity, seeds=seeds, source=range(R),
+                       unbalance=False, noise_model=noise_model)
+    ss = state_space(s)
+    Phi = discretise_stack(ss.A[None], ss.B[None], ss.E[None], np.array([s.speed]), 1 / fs).Phi[0]
+    ms = np.mean(out**2, axis=(0, 1))
+    for i in range(X.shape[0]):
+        sd = math.sqrt(_autocov_var(Phi, X, N, i) / R)
+        assert abs(ms[i] - X[i, i]) <= 5 * sd, (i, ms[i] / X[i, i], sd / X[i, i])
+        assert sd / X[i, i] < 0.05  # the test is sharp enough to see a 20 % scaling error
+
+
+def test_stationary_modal_closed_form_solves_lyapunov():
+    """The closed form used for the steady start solves the Lyapunov equations to rounding, and
+    agrees with scipy's solvers (whose residuals are ~1e-11 and errors up to ~1e-8 here)."""
+    from rotorlib.discretise import discretise_stack
+
+    W, fs = 1e-4, 1000.0
+    for reading in ("pt-BR", "en"):
+        s = rotorlib.assemble(rotorlib.Parameters.for_reading(reading), TWO_PI * 80.0)
+        ss = state_space(s)
+        lam, V = np.linalg.eig(ss.A)
+        d = discretise_stack(ss.A[None], ss.B[None], ss.E[None], np.array([s.speed]), 1 / fs)
+        Phi, G = d.Phi[0], d.Gamma_u[0]
+        for model, Bq in (("zoh", d.Gamma_u), ("continuous", ss.B[None])):
+            Xm = _stationary_modal(lam[None], np.linalg.inv(V)[None], V[None], Bq, 1 / fs, model, W, fs)[0]
+            if model == "zoh":
+                R = Phi @ Xm @ Phi.T + W * fs * G @ G.T - Xm
+                tol = 1e-12
+            else:
+                R = ss.A @ Xm + Xm @ ss.A.T + W * ss.B @ ss.B.T
+                tol = 1e-8  # residual of A X + X A^T is amplified by |A| ~ 2e3 1/s
+            D = np.sqrt(np.diag(Xm))
+            assert np.max(np.abs(R / np.outer(D, D))) <= tol
+            Xs = noise_covariance(s, W, fs=fs, noise_model=model)
+            assert np.max(np.abs((Xm - Xs) / np.outer(D, D))) <= 1e-6
+
+
+def test_state_space_stack_matches_state_space():
+    systems = [rotorlib.assemble(rotorlib.Parameters(k1=k), sp) for k, sp in [(9e4, 60.0), (3e4, 500.0)]]
+    A, B, E = state_space_stack(*(np.stack([getattr(s, n) for s in systems]) for n in ("M", "P", "Q", "S", "H")))
+    for c, s in enumerate(systems):
+        ref = state_space(s)
+        assert np.allclose(A[c], ref.A, rtol=1e-14, atol=0)
+        assert np.allclose(B[c], ref.B, rtol=1e-14, atol=0)
+        assert np.allclose(E[c], ref.E, rtol=1e-14, atol=0)
+
+
+def _one_dof(m=2.0, c=8.0, k=8.0, speed=3.0):
+    """A hand-built 1-DOF system (critically damped for c = 2 sqrt(k m)): n = 1, S (1, 1), H (1, 2)."""
+    z = np.zeros((1, 1))
+    H = np.array([[1.5, -0.5]])
+    return System(M=np.array([[m]]), C=np.array([[c]]), G=z, Q=np.array([[k]]), S=np.array([[1.0]]), H=H,
+                  speed=speed, params=rotorlib.Parameters(), model="hand", dofs=("x",))
+
+
+def test_other_sizes_and_defective_systems():
+    s = _one_dof()  # critically damped: A is defective, "auto" must take the dense route
+    r = simulate(s, duration=20.0, fs=50.0, noise=False, initial="zero")
+    m, c, k, Om = 2.0, 8.0, 8.0, 3.0
+    x_hat = (1.5 + 0.5j) / (-(Om**2) * m + 1j * Om * c + k)  # H [1, -j]
+    ref = np.real(x_hat * np.exp(1j * Om * r.t))
+    assert np.max(np.abs(r.q[-100:, 0] - ref[-100:])) <= 1e-9 * abs(x_hat)
+    with pytest.raises(ValueError, match="method='modal'"):
+        simulate(s, duration=1.0, fs=50.0, method="modal")
+    # a 2-DOF chain, noise on, both routes
+    M = np.diag([1.0, 2.0])
+    K = np.array([[300.0, -100.0], [-100.0, 100.0]])
+    Cm = 0.01 * K
+    s2 = System(M=M, C=Cm, G=np.zeros((2, 2)), Q=K, S=np.array([[1.0], [0.5]]), H=np.array([[0, 0], [0.2, 0.1]]),
+                speed=4.0, params=rotorlib.Parameters(), model="hand", dofs=("a", "b"))
+    a = simulate(s2, duration=5.0, fs=100.0, seed=1)
+    b = simulate(s2, duration=5.0, fs=100.0, seed=1, method="dense")
+    assert a.q.shape == (500, 2)
+    assert np.max(np.abs(a.q - b.q)) <= 1e-9 * np.max(np.abs(b.q))
+
+
+def test_derived_model_runs_if_registered():
+    if "derived" not in rotorlib.MODELS:
+        pytest.skip("model='derived' not registered")
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0, model="derived")
+    r = simulate(s, duration=2.0, noise=False)
+    q_hat = _analytic(s)
+    i = s.dof_index("y2")
+    amp, _ = _fit_cos_sin(r.t, r.q[:, i], 60.0)
+    assert amp == pytest.approx(abs(q_hat[i]), rel=1e-9)
+
+
+def test_same_seed_same_arrays():
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    for model in ("zoh", "continuous"):
+        a = simulate(s, duration=0.5, seed=42, noise_model=model)
+        b = simulate(s, duration=0.5, seed=42, noise_model=model)
+        c = simulate(s, duration=0.5, seed=43, noise_model=model)
+        assert np.array_equal(a.q, b.q) and np.array_equal(a.v, b.v)
+        assert not np.array_equal(a.q, c.q)
+    d = simulate(s, duration=0.5, seed=case_seed(0, 60.0))
+    e = simulate(s, duration=0.5, seed=case_seed(0, 60.0))
+    assert np.array_equal(d.q, e.q)
+
+
+def test_result_object():
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    r = simulate(s, duration=0.25, fs=400.0)
+    assert r.t.shape == (100,) and r.q.shape == (100, 6) and r.v.shape == (100, 6)
+    assert r.t[1] == pytest.approx(1 / 400.0)
+    assert np.array_equal(r.dof("z2"), r.q[:, 4]) and np.array_equal(r.velocity("psi2"), r.v[:, 2])
+    assert r.x.shape == (100, 12) and r.fs == 400.0
+    with pytest.raises(ValueError, match="dof='x9'"):
+        r.dof("x9")
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(duration=0.0), "duration=0.0"),
+        (dict(duration=-1.0), "duration=-1.0"),
+        (dict(duration=float("nan")), "duration=nan"),
+        (dict(duration=1e-4), "duration"),
+        (dict(fs=100.0), r"fs=100.0 .*2 x the highest frequency"),
+        (dict(fs=float("inf")), "fs=inf"),
+        (dict(noise_intensity=-1.0), "noise_intensity=-1.0"),
+        (dict(noise_intensity=float("nan")), "noise_intensity=nan"),
+        (dict(initial="rest"), "initial='rest'"),
+        (dict(noise_model="pink"), "noise_model='pink'"),
+        (dict(method="rk4"), "method='rk4'"),
+        (dict(seed=-1), "seed=-1"),
+        (dict(seed=1.5), "seed=1.5"),
+        (dict(noise="yes"), "noise='yes'"),
+    ],
+)
+def test_bad_input_raises(kwargs, match):
+    s = rotorlib.assemble(rotorlib.Parameters(), TWO_PI * 60.0)  # 60 Hz: fs must exceed 120 Hz
+    with pytest.raises(ValueError, match=match):
+        simulate(s, **kwargs)
+
+
+def test_bad_system_raises():
+    with pytest.raises(ValueError, match="system="):
+        simulate("not a system")
+    s = rotorlib.assemble(rotorlib.Parameters(), 60.0)
+    bad = System(M=s.M, C=s.C, G=s.G, Q=s.Q * np.nan, S=s.S, H=s.H, speed=60.0, params=s.params, model="paper")
+    with pytest.raises(ValueError, match="system.Q"):
+        simulate(bad, duration=0.1)
+    with pytest.raises(ValueError, match="speed="):
+        case_seed(0, -1.0)
