@@ -8,11 +8,19 @@ from .parameters import ASSUMPTIONS, DOFS, READINGS, Parameters
 from .matrices import MODELS, System, assemble
 from .statespace import StateSpace, state_space
 from .modal import Modes, modes
+from .simulation import Simulation, simulate
+from .faults import FAULTS, SweepResult, apply_fault, sweep
+from . import derived as _derived  # registers model="derived" (generated from rotorlib.derivation)
+from . import fe as _fe  # registers model="fe" and model="fe-massless" (general FE rotor)
+from .fe import Rotor
+from .campbell import critical_speeds, modal_analysis, stability_threshold, unbalance_response  # rotorlib.campbell is the module
 
 __all__ = [
     "ASSUMPTIONS", "DOFS", "READINGS", "Parameters",
     "MODELS", "System", "assemble",
     "StateSpace", "state_space",
     "Modes", "modes",
+    "Simulation", "simulate", "FAULTS", "SweepResult", "apply_fault", "sweep",
+    "Rotor", "critical_speeds", "modal_analysis", "stability_threshold", "unbalance_response",
 ]
 __version__ = "0.1.0"
