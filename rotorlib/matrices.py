@@ -119,12 +119,17 @@ def _paper(p: Parameters, speed: float) -> tuple[np.ndarray, ...]:
     return M, C, G, Q, S, H
 
 
-#: Registered models: name -> function(params, speed) returning (M, C, G, Q, S, H).
+#: Registered models: name -> function(params, speed) returning (M, C, G, Q, S, H), or
+#: (M, C, G, Q, S, H, dofs) for a model whose DOFs are not the six of Eq 2.1.
 MODELS: dict[str, Callable[[Parameters, float], tuple[np.ndarray, ...]]] = {"paper": _paper}
 
 
-def register_model(name: str, builder: Callable[[Parameters, float], tuple[np.ndarray, ...]]) -> None:
-    """Make ``assemble(..., model=name)`` call ``builder(params, speed)``."""
+def register_model(name: str, builder: Callable[[Parameters, float], tuple]) -> None:
+    """Make ``assemble(..., model=name)`` call ``builder(params, speed)``.
+
+    The builder returns ``(M, C, G, Q, S, H)`` for the six DOFs of Eq 2.1, or
+    ``(M, C, G, Q, S, H, dofs)`` with the names of its own DOFs.
+    """
     MODELS[name] = builder
 
 
@@ -167,5 +172,9 @@ def assemble(params: Parameters | None = None, speed: float | None = None, model
     if model not in MODELS:
         raise ValueError(f"model={model!r} is not allowed; choose one of {tuple(MODELS)}")
     speed = _check_speed(params.Omega if speed is None else speed)
-    M, C, G, Q, S, H = MODELS[model](params, speed)
-    return System(M=M, C=C, G=G, Q=Q, S=S, H=H, speed=speed, params=params, model=model)
+    out = MODELS[model](params, speed)
+    M, C, G, Q, S, H = out[:6]
+    dofs = tuple(out[6]) if len(out) > 6 else DOFS
+    if len(dofs) != M.shape[0]:
+        raise ValueError(f"model {model!r} returned {M.shape[0]} DOFs but {len(dofs)} DOF names")
+    return System(M=M, C=C, G=G, Q=Q, S=S, H=H, speed=speed, params=params, model=model, dofs=dofs)

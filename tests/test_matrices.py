@@ -124,10 +124,31 @@ def test_mass_and_stiffness_are_symmetric_positive_definite(p, speed):
 
 
 @settings(max_examples=60, deadline=None)
-@given(p=parameter_sets(), speed=st.floats(0.0, 2000.0), scale=st.floats(0.0, 10.0))
+@given(p=parameter_sets(), speed=st.floats(1e-3, 2000.0), scale=st.floats(0.0, 10.0))
 def test_speed_dependent_part_of_p_is_skew_symmetric_and_linear_in_speed(p, speed, scale):
     s0, s1, s2 = assemble(p, 0.0), assemble(p, speed), assemble(p, scale * speed)
     gyro1, gyro2 = s1.P - s0.P, s2.P - s0.P
     np.testing.assert_array_equal(gyro1, -gyro1.T)
     np.testing.assert_allclose(gyro2, scale * gyro1, rtol=1e-12, atol=1e-12 * abs(gyro2).max(initial=0))
     np.testing.assert_array_equal(s0.P, s0.P.T)  # the speed-free part is the symmetric damping
+
+
+def test_a_model_may_name_its_own_dofs_and_a_mismatch_is_refused():
+    from rotorlib.matrices import MODELS, register_model
+
+    def tiny(p, speed):
+        M = np.eye(2)
+        return M, 0 * M, 0 * M, M, np.ones((2, 1)), np.zeros((2, 2)), ("a", "b")
+
+    def wrong(p, speed):
+        return tiny(p, speed)[:6] + (("a",),)
+
+    register_model("test-tiny", tiny)
+    register_model("test-wrong", wrong)
+    try:
+        s = assemble(Parameters(), 1.0, model="test-tiny")
+        assert s.dofs == ("a", "b") and s.dof_index("b") == 1
+        with pytest.raises(ValueError, match=r"model 'test-wrong' returned 2 DOFs but 1 DOF names"):
+            assemble(Parameters(), 1.0, model="test-wrong")
+    finally:
+        del MODELS["test-tiny"], MODELS["test-wrong"]

@@ -1,0 +1,502 @@
+"""The general finite-element rotor of Section 2: shaft elements, rigid disks, bearings, journals.
+
+Section 2 describes the rotor as "an assemblage of rigid disks, shaft elements of distributed mass
+and stiffness, discrete bearings and flexible supports" with n = 4 (ne + 1) + 2 nb DOFs, then
+analyses a 6-DOF reduction.  :class:`Rotor` is the general model; :func:`paper_rotor` builds the
+paper's rotor from a :class:`~rotorlib.parameters.Parameters` and the models ``"fe"`` and
+``"fe-massless"`` make it available to ``rotorlib.assemble``.
+
+Global DOF order
+----------------
+Nodes 0 .. ne (element i joins nodes i and i + 1), four DOFs per node in the order
+``[y, z, psi, phi]`` (named ``"n<i>.y"``, ``"n<i>.z"``, ``"n<i>.psi"``, ``"n<i>.phi"``), then two
+DOFs ``"j<k>.y"``, ``"j<k>.z"`` for every bearing k that has a flexible support (its journal is
+a separate body).  Boundary conditions remove DOFs: ``"clamped"`` all four of the node,
+``"pinned"`` its y and z, ``"free"`` none (the default); a list of DOF names among
+``y, z, psi, phi`` removes exactly those (an extension of the shared schema).
+
+Massless DOFs (rows of M, C and G all exactly zero, e.g. the inner nodes of a massless shaft)
+are removed by static condensation, which is exact for them:
+
+    q = T q_m,   T = [I; -K_ss^-1 K_sm],   K_m = K_mm - K_ms K_ss^-1 K_sm,   f_m = T^T f.
+
+:meth:`Rotor.system` returns a :class:`rotorlib.System` (``M, C, G, Q, S (n x 1), H (n x 2)``) of
+the remaining DOFs, accepted unchanged by ``state_space``, ``modes`` and the simulation.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse
+
+from .elements import BearingElement, DiskElement, ShaftElement
+from .matrices import System, register_model
+from .parameters import DOFS, Parameters
+
+__all__ = [
+    "NODE_DOFS",
+    "BOUNDARY_TYPES",
+    "FE_ELEMENTS_PER_SPAN",
+    "Rotor",
+    "Reduced",
+    "paper_rotor",
+    "paper_dof_map",
+    "assemble_fe",
+]
+
+#: DOFs of one node, in global order.
+NODE_DOFS: tuple[str, ...] = ("y", "z", "psi", "phi")
+#: Named boundary conditions -> the node DOFs they remove.
+BOUNDARY_TYPES: dict[str, tuple[str, ...]] = {
+    "clamped": ("y", "z", "psi", "phi"),
+    "pinned": ("y", "z"),
+    "free": (),
+}
+#: Default number of shaft elements per span (L1 and L2) of the ``"fe"`` model.  At the default
+#: parameters 4 elements per span put the four lowest whirl frequencies within 1e-6 relative of
+#: the 32-per-span solution (``tests/test_fe.py::test_paper_fe_mesh_convergence``).
+FE_ELEMENTS_PER_SPAN: int = 4
+
+
+@dataclass(frozen=True)
+class Reduced:
+    """Matrices of a rotor after boundary conditions and static condensation.
+
+    Attributes
+    ----------
+    M, C, G, K : (n, n) arrays
+        Mass, damping, gyroscopic (per rad/s) and stiffness matrices of the kept DOFs.
+    S : (n, 1) array
+        White-noise input vector.
+    H1 : (n, 2) array
+        Unbalance input matrix at 1 rad/s (``H = speed**2 * H1``).
+    dofs : tuple of str
+        Names of the kept DOFs.
+    T : (nf, n) array
+        Expansion from the kept DOFs to all free (unconstrained) DOFs, ``q_free = T q``.
+    free_dofs : tuple of str
+        Names of all free DOFs (rows of T).
+    """
+
+    M: np.ndarray
+    C: np.ndarray
+    G: np.ndarray
+    K: np.ndarray
+    S: np.ndarray
+    H1: np.ndarray
+    dofs: tuple[str, ...]
+    T: np.ndarray
+    free_dofs: tuple[str, ...]
+
+    @property
+    def n(self) -> int:
+        """Number of kept DOFs."""
+        return self.M.shape[0]
+
+
+class Rotor:
+    """A rotor assembled from shaft elements, rigid disks and bearings.
+
+    Parameters
+    ----------
+    shaft : sequence of ShaftElement
+        Elements in order along x; element i joins node i and node i + 1.
+    disks : sequence of DiskElement
+    bearings : sequence of BearingElement
+    boundary : mapping, optional
+        Node index -> ``"clamped"`` | ``"pinned"`` | ``"free"`` (or a list of node DOF names to
+        fix).  Nodes not named are free.
+    name : str
+        Free text.
+    noise_inputs : mapping, optional
+        DOF name -> weight s of the scalar white-noise force u(t) on that DOF (the general form of
+        Eq 2.15); DOFs not named get 0.
+
+    Examples
+    --------
+    >>> from rotorlib.elements import ShaftElement, DiskElement
+    >>> r = Rotor([ShaftElement(L=0.4, od=0.025)], disks=[DiskElement(1, m=10, Id=0.25, Ip=0.5)],
+    ...           boundary={0: "clamped"})
+    >>> r.system(0.0).dofs
+    ('n1.y', 'n1.z', 'n1.psi', 'n1.phi')
+    """
+
+    def __init__(
+        self,
+        shaft: Sequence[ShaftElement],
+        disks: Sequence[DiskElement] = (),
+        bearings: Sequence[BearingElement] = (),
+        boundary: Mapping[Any, Any] | None = None,
+        name: str = "rotor",
+        noise_inputs: Mapping[str, float] | None = None,
+    ) -> None:
+        shaft = tuple(shaft)
+        if not shaft or not all(isinstance(e, ShaftElement) for e in shaft):
+            raise ValueError(f"shaft={shaft!r} is not allowed; need a non-empty sequence of ShaftElement")
+        self.shaft: tuple[ShaftElement, ...] = shaft
+        self.n_nodes = len(shaft) + 1
+        self.disks: tuple[DiskElement, ...] = tuple(disks)
+        self.bearings: tuple[BearingElement, ...] = tuple(bearings)
+        for kind, items, cls in (("disks", self.disks, DiskElement), ("bearings", self.bearings, BearingElement)):
+            for it in items:
+                if not isinstance(it, cls):
+                    raise ValueError(f"{kind} entry {it!r} is not allowed; need a {cls.__name__}")
+                if it.node >= self.n_nodes:
+                    raise ValueError(
+                        f"{kind} entry node={it.node!r} is not allowed; the shaft has nodes 0..{self.n_nodes - 1}"
+                    )
+        self.name = str(name)
+        self.boundary: dict[int, Any] = {}
+        for node, bc in (boundary or {}).items():
+            try:
+                inode = int(node)
+            except (TypeError, ValueError):
+                raise ValueError(f"boundary node {node!r} is not allowed; need a node index") from None
+            if not 0 <= inode < self.n_nodes:
+                raise ValueError(f"boundary node {node!r} is not allowed; the shaft has nodes 0..{self.n_nodes - 1}")
+            if isinstance(bc, str):
+                if bc not in BOUNDARY_TYPES:
+                    raise ValueError(
+                        f"boundary[{node!r}]={bc!r} is not allowed; choose one of {tuple(BOUNDARY_TYPES)} "
+                        f"or a list of DOFs among {NODE_DOFS}"
+                    )
+            elif not (isinstance(bc, (list, tuple)) and all(d in NODE_DOFS for d in bc)):
+                raise ValueError(
+                    f"boundary[{node!r}]={bc!r} is not allowed; choose one of {tuple(BOUNDARY_TYPES)} "
+                    f"or a list of DOFs among {NODE_DOFS}"
+                )
+            self.boundary[inode] = bc if isinstance(bc, str) else list(bc)
+        self._journals = [k for k, b in enumerate(self.bearings) if b.support is not None]
+        self.dofs: tuple[str, ...] = tuple(
+            f"n{i}.{d}" for i in range(self.n_nodes) for d in NODE_DOFS
+        ) + tuple(f"j{k}.{d}" for k in self._journals for d in ("y", "z"))
+        self.noise_inputs = dict(noise_inputs or {})
+        unknown = sorted(set(self.noise_inputs) - set(self.dofs))
+        if unknown:
+            raise ValueError(f"noise_inputs has unknown DOF(s) {unknown}; allowed: DOF names such as {self.dofs[:4]}")
+        self._cache: dict[str, Any] = {}
+
+    # --- geometry and names -----------------------------------------------------------------
+    @property
+    def n_dofs(self) -> int:
+        """Number of DOFs before boundary conditions, 4 (ne + 1) + 2 nb (nb: journals on supports)."""
+        return len(self.dofs)
+
+    @property
+    def nodes_x(self) -> np.ndarray:
+        """Axial positions of the nodes [m] (node 0 at x = 0)."""
+        return np.concatenate([[0.0], np.cumsum([e.L for e in self.shaft])])
+
+    def dof_index(self, node: int, dof: str) -> int:
+        """Global index (before boundary conditions) of DOF ``dof`` of node ``node``."""
+        if dof not in NODE_DOFS:
+            raise ValueError(f"dof={dof!r} is not allowed; choose one of {NODE_DOFS}")
+        if isinstance(node, bool) or not isinstance(node, (int, np.integer)) or not 0 <= node < self.n_nodes:
+            raise ValueError(f"node={node!r} is not allowed; the shaft has nodes 0..{self.n_nodes - 1}")
+        return 4 * int(node) + NODE_DOFS.index(dof)
+
+    # --- assembly ---------------------------------------------------------------------------
+    def matrices(self, sparse: bool = False) -> tuple[Any, Any, Any, Any]:
+        """Global M, C, G, K of all ``n_dofs`` DOFs (no boundary conditions applied).
+
+        Parameters
+        ----------
+        sparse : bool
+            Return ``scipy.sparse.csr_array`` matrices (assembled from COO triplets) instead of
+            dense arrays.
+        """
+        rows, cols = [], []
+        vals = {"M": [], "C": [], "G": [], "K": []}
+
+        def add(idx: np.ndarray, **blocks: np.ndarray) -> None:
+            r, c = np.meshgrid(idx, idx, indexing="ij")
+            rows.append(r.ravel())
+            cols.append(c.ravel())
+            for key in vals:
+                vals[key].append(blocks[key].ravel() if key in blocks else np.zeros(r.size))
+
+        for i, el in enumerate(self.shaft):
+            add(np.arange(4 * i, 4 * i + 8), M=el.M(), G=el.G(), K=el.K())
+        for d in self.disks:
+            add(np.arange(4 * d.node, 4 * d.node + 4), M=d.M(), G=d.G())
+        for k, b in enumerate(self.bearings):
+            node = np.array([4 * b.node, 4 * b.node + 1])
+            if b.support is None:
+                add(node, M=b.M(), C=b.C(), K=b.K())
+            else:
+                j = self.n_nodes * 4 + 2 * self._journals.index(k)
+                both = np.concatenate([node, [j, j + 1]])
+                Kb, Cb = b.K(), b.C()
+                Kc = np.block([[Kb, -Kb], [-Kb, Kb]])
+                Cc = np.block([[Cb, -Cb], [-Cb, Cb]])
+                Kc[2:, 2:] += b.support_K()
+                Cc[2:, 2:] += b.support_C()
+                Mc = np.zeros((4, 4))
+                Mc[2:, 2:] = b.M()
+                add(both, M=Mc, C=Cc, K=Kc)
+        r = np.concatenate(rows)
+        c = np.concatenate(cols)
+        n = self.n_dofs
+        out = []
+        for key in ("M", "C", "G", "K"):
+            A = scipy.sparse.coo_array((np.concatenate(vals[key]), (r, c)), shape=(n, n))
+            out.append(A.tocsr() if sparse else A.toarray())
+        return tuple(out)
+
+    def free_indices(self) -> np.ndarray:
+        """Indices of the DOFs left free by the boundary conditions."""
+        fixed = set()
+        for node, bc in self.boundary.items():
+            names = BOUNDARY_TYPES[bc] if isinstance(bc, str) else bc
+            fixed.update(self.dof_index(node, d) for d in names)
+        return np.array([i for i in range(self.n_dofs) if i not in fixed], dtype=int)
+
+    def noise_vector(self) -> np.ndarray:
+        """(n_dofs, 1) white-noise input vector from ``noise_inputs``."""
+        S = np.zeros((self.n_dofs, 1))
+        for name, s in self.noise_inputs.items():
+            S[self.dofs.index(name), 0] = float(s)
+        return S
+
+    def unbalance_matrix(self, speed: float = 1.0) -> np.ndarray:
+        """(n_dofs, 2) unbalance input matrix H at ``speed`` for n(t) = [cos Omega t, sin Omega t]."""
+        H = np.zeros((self.n_dofs, 2))
+        for d in self.disks:
+            H[4 * d.node : 4 * d.node + 4] += d.H(speed)
+        return H
+
+    def reduced(self, condense: bool | str = "auto") -> Reduced:
+        """Apply the boundary conditions and statically condense the massless DOFs.
+
+        Parameters
+        ----------
+        condense : {"auto", True, False}
+            ``"auto"``/True: condense every free DOF whose rows of M, C and G are all exactly
+            zero (exact); False: keep them (then M is singular if there are any).
+        """
+        if condense not in ("auto", True, False):
+            raise ValueError(f"condense={condense!r} is not allowed; choose 'auto', True or False")
+        key = f"reduced-{condense}"
+        if key in self._cache:
+            return self._cache[key]
+        M, C, G, K = self.matrices()
+        S, H1 = self.noise_vector(), self.unbalance_matrix(1.0)
+        f = self.free_indices()
+        M, C, G, K = (A[np.ix_(f, f)] for A in (M, C, G, K))
+        S, H1 = S[f], H1[f]
+        free_names = tuple(self.dofs[i] for i in f)
+        nf = len(f)
+        massless = np.zeros(nf, dtype=bool)
+        if condense:
+            massless = ~(np.any(M != 0, axis=1) | np.any(C != 0, axis=1) | np.any(G != 0, axis=1))
+        m, s = np.flatnonzero(~massless), np.flatnonzero(massless)
+        if m.size == 0:
+            raise ValueError(f"rotor {self.name!r} has no DOF with mass; add disks, journal masses or shaft mass")
+        T = np.zeros((nf, m.size))
+        T[m, np.arange(m.size)] = 1.0
+        if s.size:
+            Kss = K[np.ix_(s, s)]
+            try:
+                X = scipy.linalg.solve(Kss, K[np.ix_(s, m)], assume_a="sym")
+            except (scipy.linalg.LinAlgError, ValueError):
+                raise ValueError(
+                    f"rotor {self.name!r}: the massless DOFs are not restrained (singular stiffness); "
+                    "check the boundary conditions"
+                ) from None
+            T[s] = -X
+        # K_mm - K_ms K_ss^-1 K_sm; massless DOFs carry no bearing, so the skew (cross-coupled)
+        # part of K lives in K_mm and is kept as it is
+        Kr = K[np.ix_(m, m)] + K[np.ix_(m, s)] @ T[s] if s.size else K[np.ix_(m, m)].copy()
+        red = Reduced(
+            M=M[np.ix_(m, m)], C=C[np.ix_(m, m)], G=G[np.ix_(m, m)], K=Kr,
+            S=T.T @ S, H1=T.T @ H1, dofs=tuple(free_names[i] for i in m), T=T, free_dofs=free_names,
+        )
+        self._cache[key] = red
+        return red
+
+    def system(self, speed: float, params: Parameters | None = None, condense: bool | str = "auto",
+               model: str | None = None) -> System:
+        """The :class:`rotorlib.System` of this rotor at ``speed`` [rad/s].
+
+        ``M, C, G, Q`` are the reduced matrices of :meth:`reduced`, ``S`` (n x 1) the noise
+        vector, ``H`` (n x 2) the unbalance matrix at ``speed``.  ``params`` (default
+        ``Parameters()``) is carried along for the simulation's noise intensity, duration and
+        sample rate; the matrices do not depend on it.
+        """
+        from .matrices import _check_speed
+
+        speed = _check_speed(speed)
+        red = self.reduced(condense)
+        return System(
+            M=red.M.copy(), C=red.C.copy(), G=red.G.copy(), Q=red.K.copy(), S=red.S.copy(),
+            H=speed**2 * red.H1, speed=speed, params=Parameters() if params is None else params,
+            model=model or f"fe:{self.name}", dofs=red.dofs,
+        )
+
+    # --- plain-dict round trip -------------------------------------------------------------------
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> "Rotor":
+        """Rotor from the shared plain-dict description (keys ``name, shaft, disks, bearings,
+        boundary`` and the optional ``noise_inputs``); unknown keys raise ValueError."""
+        if not isinstance(d, Mapping):
+            raise ValueError(f"rotor description {d!r} is not allowed; need a mapping")
+        allowed = ("name", "shaft", "disks", "bearings", "boundary", "noise_inputs")
+        unknown = sorted(set(d) - set(allowed))
+        if unknown:
+            raise ValueError(f"rotor description has unknown key(s) {unknown}; allowed: {allowed}")
+        if "shaft" not in d:
+            raise ValueError("rotor description needs a 'shaft' list of elements")
+        return cls(
+            shaft=[ShaftElement.from_dict(e) for e in d["shaft"]],
+            disks=[DiskElement.from_dict(e) for e in d.get("disks", []) or []],
+            bearings=[BearingElement.from_dict(e) for e in d.get("bearings", []) or []],
+            boundary=d.get("boundary") or {},
+            name=d.get("name", "rotor"),
+            noise_inputs=d.get("noise_inputs") or None,
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """The shared plain-dict description of this rotor (JSON-ready; boundary keys as str)."""
+        out: dict[str, Any] = {
+            "name": self.name,
+            "shaft": [e.to_dict() for e in self.shaft],
+            "disks": [x.to_dict() for x in self.disks],
+            "bearings": [b.to_dict() for b in self.bearings],
+            "boundary": {str(k): v for k, v in self.boundary.items()},
+        }
+        if self.noise_inputs:
+            out["noise_inputs"] = dict(self.noise_inputs)
+        return out
+
+    def __repr__(self) -> str:
+        return (f"Rotor(name={self.name!r}, elements={len(self.shaft)}, disks={len(self.disks)}, "
+                f"bearings={len(self.bearings)}, dofs={self.n_dofs})")
+
+
+# --- the paper's rotor as an FE rotor ---------------------------------------------------------------
+def _check_count(name: str, n: Any) -> int:
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"{name}={n!r} is not allowed; need an int >= 1")
+    return int(n)
+
+
+def paper_rotor(
+    params: Parameters | None = None,
+    elements_per_span: int | tuple[int, int] = FE_ELEMENTS_PER_SPAN,
+    massless: bool = False,
+    shear: bool = True,
+    rotary_inertia: bool = True,
+    gyroscopic: bool = True,
+    shear_coefficient: float | None = None,
+) -> Rotor:
+    """The rotor of Figure 2.1 as a :class:`Rotor`.
+
+    Node 0 (the motor end) clamped; ``n1`` elements over L1 to the bearing node (journal mass m1
+    lumped on the node, stiffness k1/k2 and damping c1/c2 to ground, Eq 2.8); ``n2`` elements over
+    L2 to the free end, where the disk (m2, I2, Ip, eccentricity e, Eq 2.4) sits.  The shaft is a
+    solid Timoshenko shaft of diameter ``d``, modulus ``E``, density ``rho`` and Poisson's ratio
+    ``nu`` from ``params``.  The noise input puts s1..s6 of Eq 2.15 on y1, y2, psi2, z1, z2, phi2.
+
+    Parameters
+    ----------
+    params : Parameters, optional
+    elements_per_span : int or (int, int)
+        Elements on L1 and on L2 (default :data:`FE_ELEMENTS_PER_SPAN` each).
+    massless : bool
+        Massless shaft (the paper's 6-DOF assumption).
+    shear, rotary_inertia, gyroscopic : bool
+        Switches of every shaft element.
+    shear_coefficient : float, optional
+        kappa (default: Cowper's value for a solid circle, 6 (1 + nu) / (7 + 6 nu)).  Proposed as
+        a ``Parameters`` field; a keyword until then.
+    """
+    p = Parameters() if params is None else params
+    if not isinstance(p, Parameters):
+        raise ValueError(f"params={params!r} is not allowed; need a rotorlib.Parameters")
+    if isinstance(elements_per_span, (tuple, list)) and len(elements_per_span) == 2:
+        n1, n2 = (_check_count("elements_per_span", n) for n in elements_per_span)
+    else:
+        n1 = n2 = _check_count("elements_per_span", elements_per_span)
+
+    def element(L: float) -> ShaftElement:
+        return ShaftElement(L=L, od=p.d, id=0.0, E=p.E, nu=p.nu, rho=p.rho,
+                            shear_coefficient=shear_coefficient, shear=shear,
+                            rotary_inertia=rotary_inertia, gyroscopic=gyroscopic, massless=massless)
+
+    shaft = [element(p.L1 / n1) for _ in range(n1)] + [element(p.L2 / n2) for _ in range(n2)]
+    b, dnode = n1, n1 + n2
+    s = p.S
+    noise = {f"n{b}.y": s[0], f"n{dnode}.y": s[1], f"n{dnode}.psi": s[2],
+             f"n{b}.z": s[3], f"n{dnode}.z": s[4], f"n{dnode}.phi": s[5]}
+    return Rotor(
+        shaft=shaft,
+        disks=[DiskElement(node=dnode, m=p.m2, Id=p.I2, Ip=p.Ip, e=p.e, phase=0.0)],
+        bearings=[BearingElement(node=b, kyy=p.k1, kzz=p.k2, cyy=p.c1, czz=p.c2, journal_mass=p.m1)],
+        boundary={0: "clamped"},
+        name="paper-massless" if massless else "paper",
+        noise_inputs=noise,
+    )
+
+
+def paper_dof_map(rotor: Rotor) -> dict[str, str]:
+    """Paper DOF name (Eq 2.1) -> FE DOF name, for a rotor made by :func:`paper_rotor`."""
+    b, d = rotor.bearings[0].node, rotor.disks[0].node
+    return {"y1": f"n{b}.y", "y2": f"n{d}.y", "psi2": f"n{d}.psi",
+            "z1": f"n{b}.z", "z2": f"n{d}.z", "phi2": f"n{d}.phi"}
+
+
+def _paper_first(rotor: Rotor, speed: float, params: Parameters, model: str) -> System:
+    """System of a paper rotor with its DOFs permuted so that y1, y2, psi2, z1, z2, phi2 come first."""
+    sys_ = rotor.system(speed, params=params, model=model)
+    fe_to_paper = {v: k for k, v in paper_dof_map(rotor).items()}
+    first = [sys_.dofs.index(paper_dof_map(rotor)[k]) for k in DOFS]
+    rest = [i for i in range(sys_.n) if i not in first]
+    order = np.array(first + rest)
+    names = tuple(fe_to_paper.get(sys_.dofs[i], sys_.dofs[i]) for i in order)
+    ix = np.ix_(order, order)
+    return System(M=sys_.M[ix], C=sys_.C[ix], G=sys_.G[ix], Q=sys_.Q[ix], S=sys_.S[order],
+                  H=sys_.H[order], speed=sys_.speed, params=params, model=model, dofs=names)
+
+
+@functools.lru_cache(maxsize=64)
+def _cached_paper_rotor(params: Parameters, key: tuple) -> Rotor:
+    return paper_rotor(params, **dict(key))
+
+
+def assemble_fe(params: Parameters | None = None, speed: float | None = None, **rotor_kwargs: Any) -> System:
+    """The paper rotor as an FE :class:`System`, DOFs ``y1, y2, psi2, z1, z2, phi2`` first.
+
+    Keyword arguments go to :func:`paper_rotor` (``elements_per_span``, ``massless``, ``shear``,
+    ``rotary_inertia``, ``gyroscopic``, ``shear_coefficient``).  The returned ``dofs`` name every
+    DOF: the paper's names for the bearing and disk nodes, ``"n<i>.<dof>"`` for the others.
+    ``rotorlib.assemble(params, speed, model="fe")`` returns the same matrices.
+    """
+    p = Parameters() if params is None else params
+    if not isinstance(p, Parameters):
+        raise ValueError(f"params={params!r} is not allowed; need a rotorlib.Parameters")
+    rotor = _cached_paper_rotor(p, tuple(sorted(rotor_kwargs.items())))
+    model = "fe-massless" if rotor_kwargs.get("massless") else "fe"
+    return _paper_first(rotor, p.Omega if speed is None else speed, p, model)
+
+
+def _builder(**rotor_kwargs: Any):
+    def build(params: Parameters, speed: float) -> tuple[np.ndarray, ...]:
+        s = assemble_fe(params, speed, **rotor_kwargs)
+        return s.M, s.C, s.G, s.Q, s.S, s.H, s.dofs
+
+    build.__doc__ = f"FE paper rotor for rotorlib.assemble, paper_rotor(**{rotor_kwargs!r})."
+    return build
+
+
+# "fe": distributed-mass Timoshenko shaft, FE_ELEMENTS_PER_SPAN elements per span.
+register_model("fe", _builder())
+# "fe-massless": massless Timoshenko shaft (the paper's 6-DOF assumptions, shear flexibility kept as
+# in model="derived"); the bearing-node rotation (free: the journal is a point mass) and every inner
+# node are statically condensed, leaving exactly y1, y2, psi2, z1, z2, phi2.  The condensation is
+# exact, so one element per span gives the same matrices as any mesh.
+register_model("fe-massless", _builder(massless=True, elements_per_span=1))
