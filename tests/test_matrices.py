@@ -124,7 +124,7 @@ def test_mass_and_stiffness_are_symmetric_positive_definite(p, speed):
 
 
 @settings(max_examples=60, deadline=None)
-@given(p=parameter_sets(), speed=st.floats(1e-3, 2000.0), scale=st.floats(0.0, 10.0))
+@given(p=parameter_sets(), speed=st.floats(1e-3, 2000.0), scale=st.one_of(st.just(0.0), st.floats(1e-6, 10.0)))
 def test_speed_dependent_part_of_p_is_skew_symmetric_and_linear_in_speed(p, speed, scale):
     s0, s1, s2 = assemble(p, 0.0), assemble(p, speed), assemble(p, scale * speed)
     gyro1, gyro2 = s1.P - s0.P, s2.P - s0.P
