@@ -51,7 +51,7 @@ def cowper_shear_coefficient(nu: float) -> float:
 
 def shear_parameter(params: Parameters, length: float, kappa: float | None = None) -> float:
     """Timoshenko shear parameter Phi = 12 E I / (kappa G A L^2) of a span of ``length`` [m]."""
-    kappa = _check_kappa(cowper_shear_coefficient(params.nu) if kappa is None else kappa)
+    kappa = _check_kappa(params.shear_coefficient if kappa is None else kappa)
     return 12.0 * params.E * params.I / (kappa * params.G * params.A * length**2)
 
 
@@ -77,7 +77,8 @@ def derived_matrices(params: Parameters, speed: float, *, theory: str = "timoshe
     bearing_rotation : {"free", "pinned"}
         Rotation at the bearing node condensed out (``"free"``) or held at zero (``"pinned"``).
     kappa : float, optional
-        Shear coefficient; :func:`cowper_shear_coefficient` of ``params.nu`` when omitted.
+        Shear coefficient; ``params.shear_coefficient`` (``params.kappa``, or Cowper's value from
+        ``params.nu``) when omitted.
 
     Returns
     -------

@@ -412,8 +412,8 @@ def paper_rotor(
     shear, rotary_inertia, gyroscopic : bool
         Switches of every shaft element.
     shear_coefficient : float, optional
-        kappa (default: Cowper's value for a solid circle, 6 (1 + nu) / (7 + 6 nu)).  Proposed as
-        a ``Parameters`` field; a keyword until then.
+        kappa; ``params.shear_coefficient`` when omitted (``params.kappa``, or Cowper's value
+        for a solid circle, 6 (1 + nu) / (7 + 6 nu)).
     """
     p = Parameters() if params is None else params
     if not isinstance(p, Parameters):
@@ -425,7 +425,8 @@ def paper_rotor(
 
     def element(L: float) -> ShaftElement:
         return ShaftElement(L=L, od=p.d, id=0.0, E=p.E, nu=p.nu, rho=p.rho,
-                            shear_coefficient=shear_coefficient, shear=shear,
+                            shear_coefficient=p.shear_coefficient if shear_coefficient is None else shear_coefficient,
+                            shear=shear,
                             rotary_inertia=rotary_inertia, gyroscopic=gyroscopic, massless=massless)
 
     shaft = [element(p.L1 / n1) for _ in range(n1)] + [element(p.L2 / n2) for _ in range(n2)]

@@ -80,6 +80,11 @@ ASSUMPTIONS: dict[str, tuple[str, str, str]] = {
         "Poisson's ratio of steel, for the shear modulus G = E / (2(1 + nu)) of Timoshenko "
         "elements.",
     ),
+    "kappa": (
+        "None (Cowper: 6(1+nu)/(7+6nu) = 0.886)", "-",
+        "Timoshenko shear coefficient of the shaft section; the paper claims Timoshenko theory "
+        "but gives none. None means Cowper's (1966) value for a solid circle, as ROSS uses.",
+    ),
     "noise_intensity": (
         "1.0e-4", "N^2 s",
         "Two-sided PSD of the scalar white-noise force u(t) of Eq 2.9 (Simulink's 'noise "
@@ -167,6 +172,7 @@ class Parameters:
     d: float = 0.025  #: shaft diameter, solid circular section [m]
     rho: float = 7850.0  #: shaft density [kg/m^3]
     nu: float = 0.3  #: Poisson's ratio [-]
+    kappa: float | None = None  #: shear coefficient; None -> Cowper's formula from nu
     noise_intensity: float = 1.0e-4  #: two-sided PSD of u(t) [N^2 s]
     duration: float = 10.0  #: record length [s]
     fs: float = 1000.0  #: sample rate [Hz]
@@ -178,7 +184,7 @@ class Parameters:
     reading: str = field(default="pt-BR", compare=True)  #: which reading the k, c came from
 
     # ------------------------------------------------------------------------------------
-    _POSITIVE = ("m1", "m2", "I2", "Ip", "L1", "L2", "Omega", "E", "d", "rho", "duration", "fs")
+    _POSITIVE = ("m1", "m2", "I2", "Ip", "L1", "L2", "Omega", "E", "d", "rho", "duration", "fs", "kappa")
     _NON_NEGATIVE = ("k1", "k2", "c1", "c2", "e", "noise_intensity")
     _SIGNS = ("stiffness_fault_sign", "damping_fault_sign", "unbalance_fault_sign")
 
@@ -187,6 +193,8 @@ class Parameters:
             value = getattr(self, f.name)
             if f.name in ("S", "speeds_hz"):
                 self._check_vector(f.name, value)
+            elif f.name == "kappa" and value is None:
+                continue
             elif f.name in ("measured_dof", "reading"):
                 allowed = DOFS if f.name == "measured_dof" else tuple(READINGS)
                 if value not in allowed:
@@ -236,6 +244,11 @@ class Parameters:
     def G(self) -> float:
         """Shear modulus E / (2 (1 + nu)) [Pa]."""
         return self.E / (2.0 * (1.0 + self.nu))
+
+    @property
+    def shear_coefficient(self) -> float:
+        """``kappa``, or Cowper's (1966) value 6 (1 + nu) / (7 + 6 nu) for a solid circle when None."""
+        return (6.0 * (1.0 + self.nu) / (7.0 + 6.0 * self.nu)) if self.kappa is None else float(self.kappa)
 
     @property
     def speeds(self) -> np.ndarray:

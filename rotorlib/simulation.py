@@ -41,10 +41,17 @@ noise state.  The same seed gives the same arrays bit for bit.
 Algorithm
 ---------
 A case is diagonalised, A = V diag(lambda) V^-1, and its modal coordinates run as one-pole
-recurrences z_{k+1} = e^{lambda dt} z_k + (inputs), batched over all cases and modes (only one of
-each complex-conjugate pair is run; the state is V z with the pair's real part doubled).  When V is
-ill conditioned (cond > 1e8, e.g. near critical damping) the case falls back to the dense
-recurrence x_{k+1} = Phi x_k + ... ; ``method`` forces either route.
+recurrences z_{k+1} = e^{lambda dt} z_k + (noise input), batched over all cases and modes, in
+blocks of time steps (only one of each complex-conjugate pair is run; the state is V z with the
+pair's real part doubled).  The harmonic input is taken out exactly by the periodic solution of
+the *discrete* modal recurrence (built from the matrix-exponential Gamma_n, not from the continuous
+frequency response, so the tests comparing the two are not circular); the recurrence carries the
+noise and the transient x_0 - x_p(0) only.  With "zoh" noise and no mode that the noise cannot
+reach, each mode runs z_j / g_j (g_j its noise gain), whose input is the same real sample for all
+modes of a case.  When V is ill conditioned (cond > 1e8, e.g. at critical damping) the case falls
+back to the dense recurrence x_{k+1} = Phi x_k + Gamma_n n(t_k) + ...; ``method`` forces either
+route.  The stationary covariance of the steady start is the closed form in modal coordinates
+(its Lyapunov residual is ~1e-13; scipy's solvers, used on the dense route, reach ~1e-11).
 """
 
 from __future__ import annotations
@@ -54,13 +61,12 @@ from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 import numpy as np
-import scipy.linalg
 
 from .discretise import discretise_stack, state_space_stack, van_loan_stack
 from .matrices import System
 from .response import noise_covariance, unbalance_amplitudes_stack
 
-__all__ = ["Simulation", "simulate", "case_seed", "NOISE_MODELS", "INITIAL_STATES", "METHODS"]
+__all__ = ["Simulation", "simulate", "run_batch", "case_seed", "check_fs", "NOISE_MODELS", "INITIAL_STATES", "METHODS"]
 
 NOISE_MODELS = ("zoh", "continuous")
 INITIAL_STATES = ("steady", "zero")

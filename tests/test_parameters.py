@@ -110,3 +110,13 @@ def test_mapping_round_trip_including_reading_and_lists():
 
 def test_dofs_are_those_of_eq_2_1():
     assert DOFS == ("y1", "y2", "psi2", "z1", "z2", "phi2")
+
+
+def test_shear_coefficient_defaults_to_cowper_and_can_be_set():
+    assert Parameters().kappa is None
+    assert Parameters().shear_coefficient == pytest.approx(6 * 1.3 / (7 + 6 * 0.3))
+    assert Parameters(nu=0.0).shear_coefficient == pytest.approx(6 / 7)
+    assert Parameters(kappa=0.75).shear_coefficient == 0.75
+    for bad in (0.0, -1.0, math.nan, "0.9"):
+        with pytest.raises(ValueError, match=r"Parameters\.kappa="):
+            Parameters(kappa=bad)

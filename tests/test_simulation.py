@@ -276,3 +276,20 @@ def test_bad_system_raises():
         simulate(bad, duration=0.1)
     with pytest.raises(ValueError, match="speed="):
         case_seed(0, -1.0)
+
+
+def test_mode_without_noise_input_takes_the_general_modal_path():
+    """A decoupled DOF that the noise does not reach (S = [1, 0]): the modal route cannot scale by
+    g_j = 0 and must run its general input path; it still agrees with the dense route."""
+    M = np.diag([1.0, 3.0])
+    K = np.diag([400.0, 900.0])
+    s = System(M=M, C=0.02 * K, G=np.zeros((2, 2)), Q=K, S=np.array([[1.0], [0.0]]), H=np.array([[0.3, 0.0], [0.0, 0.2]]),
+               speed=5.0, params=rotorlib.Parameters(), model="hand", dofs=("a", "b"))
+    for initial in ("zero", "steady"):
+        a = simulate(s, duration=4.0, fs=200.0, seed=2, initial=initial, method="modal")
+        b = simulate(s, duration=4.0, fs=200.0, seed=2, initial=initial, method="dense")
+        tol = 1e-9 if initial == "zero" else 1e-6
+        assert np.all(np.max(np.abs(a.x - b.x), axis=0) <= tol * np.max(np.abs(b.x), axis=0))
+    # DOF b sees only the unbalance: its record is the deterministic steady state
+    q_hat_b = 0.2 * (-1j) / (-(5.0**2) * 3.0 + 1j * 5.0 * 18.0 + 900.0)
+    assert np.max(np.abs(a.q[:, 1] - np.real(q_hat_b * np.exp(1j * 5.0 * a.t)))) <= 1e-9 * abs(q_hat_b)
