@@ -8,17 +8,16 @@ old file or the new one, never half of one.
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from pathlib import Path
 from typing import Iterable
 
 import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg", force=False)
-import matplotlib.pyplot as plt  # noqa: E402
-
-__all__ = ["STYLE", "repo_path", "savefig", "style"]
+__all__ = ["STYLE", "repo_path", "savefig", "save_json", "save_text", "style"]
 
 #: rcParams every figure of the project is drawn with.
 STYLE: dict[str, object] = {
@@ -89,6 +88,27 @@ def savefig(fig: "matplotlib.figure.Figure", stem: str | os.PathLike[str],
                 raise
             written.append(target)
     return written
+
+
+def save_text(text: str, path: str | os.PathLike[str]) -> Path:
+    """Write ``text`` to ``path`` (resolved with :func:`repo_path`) atomically, UTF-8, LF endings."""
+    target = repo_path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target
+
+
+def save_json(obj: object, path: str | os.PathLike[str]) -> Path:
+    """Write ``obj`` as indented JSON with sorted keys (byte-stable), atomically."""
+    return save_text(json.dumps(obj, indent=1, sort_keys=True, allow_nan=False) + "\n", path)
 
 
 def close(fig: "matplotlib.figure.Figure") -> None:
