@@ -1,0 +1,11 @@
+# notebooks/04_campbell.ipynb for `make figures`: the paper rotor's Campbell diagram and mode
+# shapes, distributed-mass Timoshenko shaft. Floats written with a decimal point (YAML 1.1).
+model: fe
+reading: pt-BR
+elements_per_span: 4
+speed_min_hz: 0.0
+speed_max_hz: 220.0
+n_speeds: 111
+max_frequency_hz: 250.0
+overrides: {}
+output_dir: figures
