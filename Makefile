@@ -15,7 +15,7 @@ export OPENBLAS_NUM_THREADS ?= 1
 export PYTHONHASHSEED      := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: figures test env lock clean help
+.PHONY: figures test env ross-env lock clean help
 .DEFAULT_GOAL := help
 
 help:
@@ -38,6 +38,10 @@ $(STAMP): $(LOCK) pyproject.toml
 
 env: $(STAMP)
 
+# The ROSS cross-validation environment (Python 3.13, kept out of .venv): see environment/validation/.
+ross-env:
+	$(MAKE) -C environment/validation venv
+
 lock:
 	$(MAKE) -C environment lock
 
@@ -45,8 +49,8 @@ lock:
 figures: $(STAMP)
 	$(VPY) -m rotorlib.batch
 
-test: $(STAMP)
-	$(VPY) -m pytest -n 2 --dist loadscope --nbval-lax --nbval-kernel-name $(KERNEL) --nbval-sanitize-with notebooks/sanitize.cfg
+test: $(STAMP) ross-env
+	ROTORLIB_REQUIRE_ROSS=1 $(VPY) -m pytest -n 2 --dist loadscope --nbval-lax --nbval-kernel-name $(KERNEL) --nbval-sanitize-with notebooks/sanitize.cfg
 
 clean:
 	rm -rf build

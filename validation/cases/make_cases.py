@@ -1,0 +1,113 @@
+"""Write the ROSS cross-validation cases (validation/cases/*.json) from the literals below.
+
+Run with any Python 3 (no third-party imports): ``python3 validation/cases/make_cases.py``.
+The JSON files are committed; this script is kept so that they can be reviewed and regenerated.
+
+Each case is ``{"rotor": <shared rotor description>, "analyses": {...}}`` (see
+``validation/ross_adapter.py``); ``tests/test_ross_validation.py`` runs every case under ROSS and
+under rotorlib and compares them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TWO_PI = 2.0 * math.pi
+
+
+def linspace(a: float, b: float, n: int) -> list[float]:
+    return [a + (b - a) * i / (n - 1) for i in range(n)]
+
+
+def element(L, od, id=0.0, E=2.1e11, nu=0.3, rho=7850.0, **switches):
+    el = {"L": L, "od": od, "id": id, "E": E, "nu": nu, "rho": rho, "shear_coefficient": None,
+          "shear": True, "rotary_inertia": True, "gyroscopic": True, "massless": False}
+    el.update(switches)
+    return el
+
+
+# 1. The paper's rotor (Figure 2.1, Table 2.1, pt-BR reading: k1 = 90e3 N/m ...) with a
+#    distributed-mass Timoshenko shaft: motor end clamped (node 0), L1 = 0.4 m to the bearing
+#    journal (m1 = 15 kg lumped on node 4, k1/k2, c1/c2 to ground), L2 = 0.4 m to the disk at the
+#    free end (node 8).  d = 25 mm steel, 4 elements per span.
+paper = {
+    "rotor": {
+        "name": "paper-timoshenko",
+        "shaft": [element(0.1, 0.025) for _ in range(8)],
+        "disks": [{"node": 8, "m": 10.0, "Id": 0.25, "Ip": 0.5, "e": 1.0e-5, "phase": 0.0}],
+        "bearings": [{"node": 4, "kyy": 9.0e4, "kzz": 1.2e5, "kyz": 0.0, "kzy": 0.0,
+                      "cyy": 3.0e4, "czz": 3.75e4, "cyz": 0.0, "czy": 0.0,
+                      "journal_mass": 15.0, "support": None}],
+        "boundary": {"0": "clamped"},
+    },
+    "analyses": {
+        "modal": {"speeds": [0.0, 60.0, 400.0, 1200.0], "n_modes": 8},
+        "campbell": {"speeds": linspace(0.0, 200.0 * TWO_PI, 11), "frequencies": 8},
+        "unbalance": {"speeds": linspace(5.0, 1300.0, 60), "nodes": [8, 4], "dofs": ["y", "z", "psi", "phi"]},
+    },
+}
+
+# 2. A multi-disk, multi-bearing rotor: 1.2 m stepped hollow shaft in two materials, shear,
+#    rotary inertia and gyroscopics on; three disks (one overhung) with unbalances at different
+#    phases; three anisotropic bearings, the first with cross-coupled stiffness and damping, the
+#    second on a flexible support (its journal an extra 2-DOF body), the third plain.  Free ends.
+steel2 = dict(E=2.0e11, nu=0.29, rho=7800.0)
+shaft2 = ([element(0.1, 0.05, 0.02) for _ in range(4)]
+          + [element(0.1, 0.06, 0.02) for _ in range(4)]
+          + [element(0.1, 0.05, 0.0, **steel2) for _ in range(4)])
+multi = {
+    "rotor": {
+        "name": "multi-disk-multi-bearing",
+        "shaft": shaft2,
+        "disks": [
+            {"node": 3, "m": 15.0, "Id": 0.12, "Ip": 0.24, "e": 2.0e-5, "phase": 0.0},
+            {"node": 8, "m": 25.0, "Id": 0.30, "Ip": 0.60, "e": 1.0e-5, "phase": 1.0},
+            {"node": 12, "m": 8.0, "Id": 0.05, "Ip": 0.09, "e": 1.5e-5, "phase": -0.5},
+        ],
+        "bearings": [
+            {"node": 0, "kyy": 1.0e7, "kzz": 1.5e7, "kyz": 1.0e6, "kzy": -1.0e6,
+             "cyy": 1.0e3, "czz": 1.2e3, "cyz": 100.0, "czy": 50.0, "journal_mass": 5.0, "support": None},
+            {"node": 6, "kyy": 2.0e7, "kzz": 2.5e7, "cyy": 1.5e3, "czz": 2.0e3, "journal_mass": 10.0,
+             "support": {"kyy": 5.0e7, "kzz": 6.0e7, "cyy": 3.0e3, "czz": 3.0e3}},
+            {"node": 10, "kyy": 8.0e6, "kzz": 8.0e6, "cyy": 8.0e2, "czz": 8.0e2, "journal_mass": 0.0,
+             "support": None},
+        ],
+        "boundary": {},
+    },
+    "analyses": {
+        "modal": {"speeds": [0.0, 300.0, 1000.0, 3000.0], "n_modes": 8},
+        "campbell": {"speeds": linspace(0.0, 3000.0, 11), "frequencies": 8},
+        "unbalance": {"speeds": linspace(10.0, 3000.0, 80), "nodes": [3, 8, 12], "dofs": ["y", "z", "psi", "phi"]},
+    },
+}
+
+# 3. A pinned-pinned hollow Timoshenko shaft with a given shear coefficient (kappa = 0.6, far from
+#    Cowper's, so that a mapping error of kappa shows) and, on the second half, Hutchinson's
+#    formula; one central disk on isotropic bearings at the ends (the pins are emulated in ROSS
+#    by stiff bearings).
+shaft3 = ([element(0.125, 0.04, 0.025, shear_coefficient=0.6) for _ in range(4)]
+          + [element(0.125, 0.04, 0.025, shear_method="hutchinson") for _ in range(4)])
+pinned = {
+    "rotor": {
+        "name": "pinned-hollow-kappa",
+        "shaft": shaft3,
+        "disks": [{"node": 4, "m": 12.0, "Id": 0.09, "Ip": 0.16, "e": 2.0e-5, "phase": 0.3}],
+        "bearings": [],
+        "boundary": {"0": "pinned", "8": "pinned"},
+    },
+    "analyses": {
+        "modal": {"speeds": [0.0, 500.0, 2000.0], "n_modes": 6},
+        "unbalance": {"speeds": linspace(10.0, 2500.0, 50), "nodes": [4, 2], "dofs": ["y", "z", "psi", "phi"]},
+    },
+}
+
+if __name__ == "__main__":
+    for name, case in (("paper", paper), ("multi", multi), ("pinned", pinned)):
+        path = os.path.join(HERE, f"{name}.json")
+        with open(path, "w") as fh:
+            json.dump(case, fh, indent=1)
+            fh.write("\n")
+        print(os.path.relpath(path))
