@@ -28,6 +28,7 @@ import math
 import numpy as np
 
 from . import _derived_generated as _gen
+from .elements import shear_coefficient
 from .matrices import register_model
 from .parameters import Parameters
 
@@ -43,15 +44,17 @@ BEARING_ROTATIONS: tuple[str, ...] = ("free", "pinned")
 def cowper_shear_coefficient(nu: float) -> float:
     """Shear coefficient of a solid circular section, kappa = 6 (1 + nu) / (7 + 6 nu) (Cowper 1966).
 
-    Steel (nu = 0.3): kappa = 0.886.  This is the default ``kappa`` of :func:`derived_matrices`
-    (a proposed ``Parameters`` field; until it exists the value follows from ``Parameters.nu``).
+    Steel (nu = 0.3): kappa = 0.886.  This is the default of :func:`derived_matrices` when
+    ``Parameters.kappa`` is None (:func:`rotorlib.elements.shear_coefficient` of a solid section).
     """
-    return 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu)
+    return shear_coefficient(1.0, 0.0, nu, method="cowper")
 
 
 def shear_parameter(params: Parameters, length: float, kappa: float | None = None) -> float:
     """Timoshenko shear parameter Phi = 12 E I / (kappa G A L^2) of a span of ``length`` [m]."""
-    kappa = _check_kappa(params.shear_coefficient if kappa is None else kappa)
+    if kappa is None:
+        kappa = cowper_shear_coefficient(params.nu) if params.kappa is None else params.kappa
+    kappa = _check_kappa(kappa)
     return 12.0 * params.E * params.I / (kappa * params.G * params.A * length**2)
 
 
@@ -77,8 +80,8 @@ def derived_matrices(params: Parameters, speed: float, *, theory: str = "timoshe
     bearing_rotation : {"free", "pinned"}
         Rotation at the bearing node condensed out (``"free"``) or held at zero (``"pinned"``).
     kappa : float, optional
-        Shear coefficient; ``params.shear_coefficient`` (``params.kappa``, or Cowper's value from
-        ``params.nu``) when omitted.
+        Shear coefficient; ``params.kappa``, or Cowper's value from ``params.nu`` when that is
+        None.
 
     Returns
     -------

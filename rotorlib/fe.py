@@ -412,8 +412,8 @@ def paper_rotor(
     shear, rotary_inertia, gyroscopic : bool
         Switches of every shaft element.
     shear_coefficient : float, optional
-        kappa; ``params.shear_coefficient`` when omitted (``params.kappa``, or Cowper's value
-        for a solid circle, 6 (1 + nu) / (7 + 6 nu)).
+        kappa; ``params.kappa`` when omitted, and when that is None Cowper's value for a solid
+        circle, 6 (1 + nu) / (7 + 6 nu) (:func:`rotorlib.elements.shear_coefficient`).
     """
     p = Parameters() if params is None else params
     if not isinstance(p, Parameters):
@@ -425,7 +425,7 @@ def paper_rotor(
 
     def element(L: float) -> ShaftElement:
         return ShaftElement(L=L, od=p.d, id=0.0, E=p.E, nu=p.nu, rho=p.rho,
-                            shear_coefficient=p.shear_coefficient if shear_coefficient is None else shear_coefficient,
+                            shear_coefficient=p.kappa if shear_coefficient is None else shear_coefficient,
                             shear=shear,
                             rotary_inertia=rotary_inertia, gyroscopic=gyroscopic, massless=massless)
 

@@ -246,11 +246,6 @@ class Parameters:
         return self.E / (2.0 * (1.0 + self.nu))
 
     @property
-    def shear_coefficient(self) -> float:
-        """``kappa``, or Cowper's (1966) value 6 (1 + nu) / (7 + 6 nu) for a solid circle when None."""
-        return (6.0 * (1.0 + self.nu) / (7.0 + 6.0 * self.nu)) if self.kappa is None else float(self.kappa)
-
-    @property
     def speeds(self) -> np.ndarray:
         """The ten speed conditions as Omega in rad/s."""
         return 2.0 * np.pi * np.asarray(self.speeds_hz, dtype=float)

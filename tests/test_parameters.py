@@ -112,11 +112,20 @@ def test_dofs_are_those_of_eq_2_1():
     assert DOFS == ("y1", "y2", "psi2", "z1", "z2", "phi2")
 
 
-def test_shear_coefficient_defaults_to_cowper_and_can_be_set():
+def test_shear_coefficient_none_means_cowper_in_every_timoshenko_model_and_can_be_set():
+    from rotorlib import assemble, modes
+    from rotorlib.derived import cowper_shear_coefficient, shear_parameter
+
     assert Parameters().kappa is None
-    assert Parameters().shear_coefficient == pytest.approx(6 * 1.3 / (7 + 6 * 0.3))
-    assert Parameters(nu=0.0).shear_coefficient == pytest.approx(6 / 7)
-    assert Parameters(kappa=0.75).shear_coefficient == 0.75
+    assert cowper_shear_coefficient(0.3) == pytest.approx(6 * 1.3 / (7 + 6 * 0.3))
+    explicit = Parameters(kappa=cowper_shear_coefficient(0.3))
+    for model in ("derived", "fe-massless"):
+        a = modes(assemble(Parameters(), 60.0, model=model)).eigenvalues
+        np.testing.assert_allclose(modes(assemble(explicit, 60.0, model=model)).eigenvalues, a, rtol=1e-12)
+        b = modes(assemble(Parameters(kappa=0.5), 60.0, model=model)).eigenvalues
+        assert not np.allclose(a, b, rtol=1e-6)  # a softer shear coefficient lowers the modes
+    assert shear_parameter(Parameters(kappa=0.5), 0.4) == pytest.approx(
+        12 * Parameters().E * Parameters().I / (0.5 * Parameters().G * Parameters().A * 0.4**2))
     for bad in (0.0, -1.0, math.nan, "0.9"):
         with pytest.raises(ValueError, match=r"Parameters\.kappa="):
             Parameters(kappa=bad)
