@@ -18,8 +18,10 @@ so the severity s is in [0, 1) and :data:`PAPER_SEVERITIES` = 0.1, 0.2, ..., 0.9
 the normal (fault-free) machine.
 
 :func:`sweep` runs every (fault, severity, speed) case as one batch of
-:func:`rotorlib.simulation.run_batch` (one stacked ``expm`` and ``eig``, and one vectorised modal
-recurrence over all cases), then takes the amplitude spectrum of the measured DOF.  The noise
+:func:`rotorlib.simulation.run_batch` (one stacked ``eig``, and one blocked exact modal solution
+over all cases, its matrix products shared by the cases of one noise record), and takes the
+amplitude spectrum of the measured DOF chunk by chunk as the records come out (only the measured
+DOF is computed, and no cases x samples array is kept unless ``keep_time_series``).  The noise
 record of a case is seeded by :func:`rotorlib.simulation.case_seed` (seed, speed): independent of
 batching, executor and of which other cases are in the sweep, and the same for every fault at one
 speed (common random numbers).
@@ -39,7 +41,7 @@ from tqdm import tqdm
 from .matrices import MODELS, assemble
 from .parameters import Parameters
 from .simulation import INITIAL_STATES, NOISE_MODELS, _real, case_seed, check_fs, run_batch
-from .spectra import amplitude_spectrum, peak_amplitudes
+from .spectra import _amplitude_reducer, amplitude_spectrum, peak_amplitudes
 
 __all__ = ["FAULTS", "CONDITIONS", "PAPER_SEVERITIES", "apply_fault", "sweep", "SweepResult"]
 
@@ -200,12 +202,14 @@ def _sweep_chunk(job: dict, progress_cb=None):
     n = systems[0].n
     dof_row = systems[0].dof_index(job["dof"])
     rows = list(range(n)) if job["keep"] else [dof_row]
-    out, _ = run_batch(systems, job["N"], job["fs"], noise_intensity=job["W"], seeds=seeds, source=source, rows=rows,
-                       initial=job["initial"], unbalance=job["unbalance"], noise=job["noise"],
-                       noise_model=job["noise_model"], progress_cb=progress_cb)
-    y = out[:, :, dof_row] if job["keep"] else out[:, :, 0]
-    _, amp = amplitude_spectrum(y, job["fs"], window=job["window"], axis=-1)
-    return amp, (out if job["keep"] else None)
+    kw = dict(noise_intensity=job["W"], seeds=seeds, source=source, rows=rows, initial=job["initial"],
+              unbalance=job["unbalance"], noise=job["noise"], noise_model=job["noise_model"], progress_cb=progress_cb)
+    if not job["keep"]:  # spectra chunk by chunk, while each chunk of records is in cache
+        amp, _ = run_batch(systems, job["N"], job["fs"], **kw, reduce=_amplitude_reducer(job["window"], job["N"]))
+        return amp, None
+    out, _ = run_batch(systems, job["N"], job["fs"], **kw)
+    _, amp = amplitude_spectrum(out[:, :, dof_row], job["fs"], window=job["window"], axis=-1)
+    return amp, out
 
 
 def sweep(params: Parameters | None = None, faults: Sequence[str] = ("none",) + FAULTS,
@@ -313,7 +317,7 @@ def sweep(params: Parameters | None = None, faults: Sequence[str] = ("none",) + 
                 bar.update(len(job["cases"]))
     finally:
         bar.close()
-    amp = np.concatenate([r[0] for r in results])
+    amp = results[0][0] if len(results) == 1 else np.concatenate([r[0] for r in results])
     ts = np.concatenate([r[1] for r in results])[:, :, : probe.n] if keep_time_series else None
     freqs = np.fft.rfftfreq(N, 1.0 / fs)
     settings = dict(params=params.to_dict(), model=model, duration=duration, fs=fs, noise_intensity=W, seed=int(seed),

@@ -7,8 +7,9 @@ exact recurrence of :mod:`rotorlib.discretise`
     x_{k+1} = Phi x_k + Gamma_n n(t_k) + eta_k                 ("continuous" noise)
 
 so the only errors are rounding errors: no time-step error, for the harmonic input too (it is the
-solution of an exact rotation n' = [[0, -Omega], [Omega, 0]] n, built into the matrix exponential).
-The sampled phase Omega t_k is reduced modulo 2 pi from the integer step count.
+solution of an exact rotation n' = [[0, -Omega], [Omega, 0]] n, built into the matrix exponential
+on the dense route and solved in closed form on the modal route, see Algorithm).  The sampled phase
+Omega t_k is reduced modulo 2 pi from the integer step count.
 
 Noise, in physical units
 ------------------------
@@ -40,18 +41,32 @@ noise state.  The same seed gives the same arrays bit for bit.
 
 Algorithm
 ---------
-A case is diagonalised, A = V diag(lambda) V^-1, and its modal coordinates run as one-pole
-recurrences z_{k+1} = e^{lambda dt} z_k + (noise input), batched over all cases and modes, in
-blocks of time steps (only one of each complex-conjugate pair is run; the state is V z with the
-pair's real part doubled).  The harmonic input is taken out exactly by the periodic solution of
-the *discrete* modal recurrence (built from the matrix-exponential Gamma_n, not from the continuous
-frequency response, so the tests comparing the two are not circular); the recurrence carries the
-noise and the transient x_0 - x_p(0) only.  With "zoh" noise and no mode that the noise cannot
-reach, each mode runs z_j / g_j (g_j its noise gain), whose input is the same real sample for all
-modes of a case.  When V is ill conditioned (cond > 1e8, e.g. at critical damping) the case falls
-back to the dense recurrence x_{k+1} = Phi x_k + Gamma_n n(t_k) + ...; ``method`` forces either
-route.  The stationary covariance of the steady start is the closed form in modal coordinates
-(its Lyapunov residual is ~1e-13; scipy's solvers, used on the dense route, reach ~1e-11).
+A case is diagonalised, A = V diag(lambda) V^-1, and its modal coordinates follow the exact
+one-pole recurrences z_{k+1} = mu z_k + (noise input), mu = e^{lambda dt} (only one of each
+complex-conjugate pair is run; the state is V z with the pair's real part doubled).  The exact ZOH
+noise gain of a mode is V^-1 Gamma_u = phi1(lambda dt) dt V^-1 B, phi1(x) = (e^x - 1) / x -- the
+matrix exponential's Gamma_u in modal coordinates, in closed form.  The harmonic input is taken
+out exactly by its periodic solution in modal coordinates, z_p(t) = alpha e^{j Omega t} /
+(j Omega - lambda) + beta e^{-j Omega t} / (-j Omega - lambda) for the modal input alpha e^{j Omega t}
++ beta e^{-j Omega t} of n(t) (from the eigendecomposition, not from the receptance solve of
+:mod:`rotorlib.response` that the tests compare with); the recurrence carries the noise and the
+transient x_0 - x_p(0) only, and the sampled harmonic part is Re(Y e^{j Omega t_k}).
+
+With "zoh" noise (or none) every mode of a case is driven by the same scalar sample u_k, so the
+recurrence is solved in blocks of B time steps (:func:`_modal_blocks`): block-start states from
+one matrix product per noise record plus an N/B-step recurrence, and within a block a free
+response plus the convolution of the block's samples with the first B taps of the impulse
+response -- matrix products instead of a Python loop over time steps, still exact (rounding
+errors only).  "continuous" noise (a vector input per step) runs the step-by-step modal
+recurrence.  When V is ill conditioned (cond > 1e8, e.g. at critical damping) the case falls back
+to the dense recurrence x_{k+1} = Phi x_k + Gamma_n n(t_k) + ... with Phi, Gamma_n, Gamma_u from
+one augmented matrix exponential (:mod:`rotorlib.discretise`); ``method`` forces either route.
+The stationary covariance of the steady start is the closed form in modal coordinates (its
+Lyapunov residual is ~1e-13; scipy's solvers, used on the dense route, reach ~1e-11).  Its
+symmetric square root maps the 2n normals to the initial state; the covariance is very ill
+conditioned (bearing DOFs of the pt-BR reading: eigenvalues over 13 decades), so rounding-level
+changes in it move the draw by up to ~1e-6 of the smallest states' amplitudes -- a different but
+equally valid sample.
 """
 
 from __future__ import annotations
@@ -73,6 +88,9 @@ INITIAL_STATES = ("steady", "zero")
 METHODS = ("auto", "modal", "dense")
 _COND_LIMIT = 1e8
 _BLOCK = 64  # time steps per vectorised block: block x cases x modes complex stays in cache
+_TOEPLITZ_BLOCK = 32  # time steps per block of the blocked exact solution (see _modal_blocks)
+_CHUNK_BYTES = 1 << 20  # output records handed on (and reduced) per chunk: stays in cache
+_STATE_BYTES = 1 << 22  # block-start states of the cases whose recurrence runs together
 _TWO_PI = 2.0 * np.pi
 
 
@@ -173,7 +191,11 @@ def _stationary_modal(lam, Vinv, V, Bq, dt, noise_model, W, fs):
     zoh: X_m[i, j] = W fs g_i g_j^* / (1 - mu_i mu_j^*), g = V^-1 Gamma_u;
     continuous: X_m[i, j] = -W b_i b_j^* / (lambda_i + lambda_j^*), b = V^-1 B.
     """
-    g = (Vinv @ Bq)[..., 0]
+    return _stationary_from_gains(lam, (Vinv @ Bq)[..., 0], V, dt, noise_model, W, fs)
+
+
+def _stationary_from_gains(lam, g, V, dt, noise_model, W, fs):
+    """:func:`_stationary_modal` from the modal input gains g (C, m) (V^-1 Gamma_u or V^-1 B)."""
     s = lam[:, :, None] + np.conj(lam[:, None, :])
     num = g[:, :, None] * np.conj(g[:, None, :])
     if noise_model == "zoh":
@@ -184,17 +206,203 @@ def _stationary_modal(lam, Vinv, V, Bq, dt, noise_model, W, fs):
     return 0.5 * (X + np.swapaxes(X, 1, 2))
 
 
+def _modal_blocks(lam_dt, kept, z0, g, Vout, Yc, theta, w_all, src, N, block=_TOEPLITZ_BLOCK, chunk_bytes=_CHUNK_BYTES,
+                  state_bytes=_STATE_BYTES):
+    """Rows y_k = Re(sum_j Vout_j z_j[k]) + Re(Yc e^{j k theta}) of one-pole recurrences with a scalar input.
+
+    Each case c runs z_j[k+1] = mu_j z_j[k] + g_j w_k, mu_j = e^{lambda_j dt}, z_j[0] = z0_j, with
+    w = ``w_all[src[c]]`` (unit normals; ``g`` None: no input), for k = 0..N-1.  Time is cut into
+    blocks of B = ``block`` steps, k = a B + b, and the solution is written exactly as
+
+        z_j[aB + b] = mu_j^b z_j[aB] + g_j sum_{i<b} mu_j^{b-1-i} w[aB + i],
+        z_j[(a+1)B] = mu_j^B z_j[aB] + g_j sum_{i<B} mu_j^{B-1-i} w[aB + i],
+
+    so a block of output is a free response from the block-start state plus the convolution of
+    the block's inputs with the first B taps h[d] = Re(sum_j Vout_j g_j mu_j^d) of the impulse
+    response.  The harmonic term is one more column of the free response, Re(Yc e^{j theta aB}
+    e^{j theta b}), both phases reduced modulo 2 pi from integer step counts.  With the input record
+    reshaped to W (N/B, B), the block-start inputs are one matrix product W @ [g mu^{B-1-i}] per
+    noise source (shared by every case and mode it drives), and the records of a case are one
+    product [block-start states | harmonic phasor] @ [free-response weights] plus W @ [Toeplitz
+    of h]; only the N/B block starts run as a Python-level recurrence, vectorised over cases and
+    modes.  No term is approximated: the errors are rounding errors (sums of products of powers
+    mu^d, d <= B, from repeated multiplication, as in the step-by-step recurrence; the tests
+    compare the two).  Cost per case and sample: about 2K + 2K + B multiply-adds in matrix products.
+
+    Shapes: lam_dt, kept, z0, g (c, K); Vout (c, R, K); Yc (c, R) or None; theta (c,); w_all
+    (sources, N) or None; src (c,).  Yields ``(idx, y)``: case indices and their rows (len(idx), N, R),
+    in chunks of about ``chunk_bytes`` (cases sharing a source together), so that a caller can
+    reduce each chunk while it is in cache.  ``y`` is a view of a buffer that the next chunk
+    overwrites: use or copy it before asking for the next one.  The recurrence over block starts
+    runs for batches of whole source groups holding about ``state_bytes`` of states, so memory
+    stays bounded for any number of cases.
+    """
+    c, K = z0.shape
+    R = Vout.shape[1]
+    B = int(block)
+    A = -(-N // B)  # number of blocks
+    perm = np.argsort(src, kind="stable")  # cases of one noise source side by side
+    kept, z0, Vout, theta, src = kept[perm], z0[perm], Vout[perm], theta[perm], src[perm]
+    mu = np.where(kept, np.exp(lam_dt[perm]), 0.0)
+    g = None if g is None else g[perm]
+    Yc = None if Yc is None else Yc[perm]
+    pw = np.empty((c, B + 1, K), complex)  # mu^d, d = 0..B
+    pw[:, 0] = kept
+    pw[:, 1:] = mu[:, None, :]
+    np.multiply.accumulate(pw[:, 1:], axis=1, out=pw[:, 1:])
+    harmonic = Yc is not None
+    K1 = K + int(harmonic)
+    nw = 0 if g is None else B
+    # right factor per case: rows (re, -im) interleaved to match complex128 memory layout of the
+    # left factor, Re(s f) = s.re f.re - s.im f.im; then the B rows of the Toeplitz T[i, b] = h[b-1-i]
+    RW = np.zeros((c, 2 * K1 + nw, R, B))
+    Fw = np.swapaxes(Vout, 1, 2)[:, :, :, None] * np.swapaxes(pw[:, :B, :], 1, 2)[:, :, None, :]  # (c, K, R, B)
+    RW[:, 0 : 2 * K : 2], RW[:, 1 : 2 * K : 2] = Fw.real, -Fw.imag
+    if harmonic:
+        Fh = Yc[:, :, None] * np.exp(1j * np.mod(np.arange(B)[None, :] * theta[:, None], _TWO_PI))[:, None, :]
+        RW[:, 2 * K], RW[:, 2 * K + 1] = Fh.real, -Fh.imag
+        th_u, th_inv = np.unique(theta, return_inverse=True)  # block-start phasors once per speed
+        Eh = np.exp(1j * np.mod((np.arange(A) * B)[None, :] * th_u[:, None], _TWO_PI))  # (speeds, A)
+    RW = RW.reshape(c, 2 * K1 + nw, R * B)
+    bounds = np.flatnonzero(np.diff(src)) + 1
+    groups = list(zip(np.r_[0, bounds], np.r_[bounds, c]))
+    muB = np.zeros((c, K1), complex)  # the harmonic column is written after the recurrence
+    muB[:, :K] = pw[:, B, :]
+    if g is not None:
+        wpad = np.zeros((w_all.shape[0], A * B))
+        wpad[:, :N] = w_all
+        wblk = wpad.reshape(-1, A, B)
+        h = np.einsum("crk,cdk->crd", Vout * g[:, None, :], pw[:, : B - 1, :]).real  # (c, R, B-1)
+        # T[i, b] = u[b - i] with u[d] = h[d - 1] for d >= 1, else 0: windows of u read backwards
+        u = np.zeros((c, R, 2 * B - 1))
+        u[:, :, B:] = h
+        T = np.lib.stride_tricks.sliding_window_view(u, B, axis=2)[:, :, ::-1]  # (c, R, i, b)
+        RW.reshape(c, 2 * K1 + B, R, B)[:, 2 * K1 :] = np.swapaxes(T, 1, 2)
+        # each block's contribution to the next block start, g_j sum_i mu_j^{B-1-i} w[aB + i]
+        Prev = np.zeros((B, c, K1), complex)  # row i: g mu^{B-1-i} (a zero column for the harmonic)
+        Prev[:, :, :K] = np.swapaxes(g[:, None, :] * pw[:, B - 1 :: -1, :][:, :B, :], 0, 1)
+    per_chunk = max(1, int(chunk_bytes) // (8 * A * B * R))
+    # the recurrence runs over batches of whole noise-source groups, about state_bytes of states each
+    per_batch = max(max(hi - lo for lo, hi in groups), int(state_bytes) // (16 * A * K1))
+    batches = [[groups[0]]]
+    for grp in groups[1:]:
+        if grp[1] - batches[-1][0][0] <= per_batch:
+            batches[-1].append(grp)
+        else:
+            batches.append([grp])
+    size = max(b[-1][1] - b[0][0] for b in batches)
+    # work buffers reused batch by batch and chunk by chunk (fresh pages are slow to touch)
+    S_buf = np.empty((A, size, K1), complex)  # block-start states z[aB] (and the harmonic phasor)
+    tmp = np.empty((size, K1), complex)
+    ybuf = np.empty((min(per_chunk, size), A, R * B))
+    part = np.empty_like(ybuf) if g is not None else None
+    for batch in batches:
+        b_lo, b_hi = batch[0][0], batch[-1][1]
+        S = S_buf[:, : b_hi - b_lo]
+        S[0, :, :K] = z0[b_lo:b_hi]
+        S[0, :, K:] = 0.0
+        mB = muB[b_lo:b_hi]
+        if g is not None:
+            for g_lo, g_hi in batch if A > 1 else ():  # block inputs to the next block starts
+                out = np.reshape(S[1:, g_lo - b_lo : g_hi - b_lo].view(float), (A - 1, (g_hi - g_lo) * 2 * K1), copy=False)
+                np.matmul(wblk[src[g_lo], :-1], Prev[:, g_lo:g_hi].view(float).reshape(B, -1), out=out)
+            t = tmp[: b_hi - b_lo]
+            for a in range(A - 1):
+                np.multiply(mB, S[a], out=t)
+                S[a + 1] += t
+        else:
+            for a in range(A - 1):
+                np.multiply(mB, S[a], out=S[a + 1])
+        if harmonic:
+            S[:, :, K] = Eh[th_inv[b_lo:b_hi]].T
+        Sf = np.swapaxes(S.view(float), 0, 1)  # (cases, A, 2 K1): each case a strided matrix, no copy
+        for g_lo, g_hi in batch:
+            for lo in range(g_lo, g_hi, per_chunk):
+                hi = min(g_hi, lo + per_chunk)
+                y = np.matmul(Sf[lo - b_lo : hi - b_lo], RW[lo:hi, : 2 * K1], out=ybuf[: hi - lo])  # free + harmonic
+                if g is not None:  # the block inputs' convolution
+                    y += np.matmul(wblk[src[g_lo]], RW[lo:hi, 2 * K1 :], out=part[: hi - lo])
+                yield perm[lo:hi], np.swapaxes(y.reshape(hi - lo, A, R, B), 2, 3).reshape(hi - lo, A * B, R)[:, :N]
+
+
+def _modal_steps(mu, z, Gw_m, Vout, Yc, theta, w_all, src, N, out, cases, x0_rows, progress_cb=None):
+    """The modal recurrence step by step for a vector input per step (continuous noise).
+
+    Mode j runs z_j[k+1] = mu_j z_j[k] + (Gw_m xi_k)_j with xi_k = ``w_all[src[c], k]`` (m unit
+    normals per step), in blocks of ``_BLOCK`` steps vectorised over cases and modes; writes
+    Re(Vout z[k]) + Re(Yc e^{j k theta}) into ``out[cases]`` and the initial state ``x0_rows`` at k = 0.
+    """
+    c, K = z.shape
+    R = Vout.shape[1]
+    # Re(sum_k V z) = sum_k (V.re z.re - V.im z.im): interleave to match complex128 memory layout
+    Vout_re = np.stack([Vout.real, -Vout.imag], axis=-1).reshape(c, R, 2 * K).transpose(0, 2, 1).copy()
+    if Yc is not None:  # cos / sin of Omega t_k once per distinct speed
+        th_u, th_inv = np.unique(theta, return_inverse=True)
+    wblk = np.empty((_BLOCK, c, K), complex)
+    k_all = np.arange(N)
+    for k0 in range(0, N, _BLOCK):
+        k1 = min(N, k0 + _BLOCK)
+        T = k1 - k0
+        Z = np.empty((T, c, K), complex)
+        Z[0] = z
+        U = wblk[:T]
+        xi = np.swapaxes(w_all[:, k0:k1][src], 0, 1)  # (T, c, m)
+        np.einsum("ckj,tcj->tck", Gw_m, xi, out=U)
+        for t in range(1, T):
+            np.multiply(mu, Z[t - 1], out=Z[t])
+            Z[t] += U[t - 1]
+        z = mu * Z[-1] + U[-1]
+        y = np.matmul(Z.view(float).transpose(1, 0, 2), Vout_re)  # Re(Vout z) as a real product
+        if Yc is not None:
+            ph = np.mod(k_all[None, k0:k1] * th_u[:, None], _TWO_PI)  # (speeds, T)
+            cs, sn = np.cos(ph)[th_inv][:, :, None], np.sin(ph)[th_inv][:, :, None]
+            y += Yc.real[:, None, :] * cs - Yc.imag[:, None, :] * sn
+        if k0 == 0:
+            y[:, 0, :] = x0_rows  # the initial state itself, not its modal round trip
+        out[cases, k0:k1, :] = y
+        if progress_cb is not None:
+            progress_cb(T / N)
+
+
+def _inverse_and_condition(V):
+    """V^-1 and the 2-norm condition number of a stack of eigenvector matrices (inf: singular).
+
+    The SVD that gives cond_2 costs more than the eigendecomposition, so it is only taken where
+    the cheap bound cond_2 <= ||V||_F ||V^-1||_F does not already show cond_2 < ``_COND_LIMIT``.
+    """
+    with np.errstate(all="ignore"):
+        try:
+            Vinv = np.linalg.inv(V)
+        except np.linalg.LinAlgError:  # an exactly singular V in the stack: invert one by one
+            Vinv = np.full_like(V, np.nan)
+            for c in range(V.shape[0]):
+                try:
+                    Vinv[c] = np.linalg.inv(V[c])
+                except np.linalg.LinAlgError:
+                    pass
+        cond = np.linalg.norm(V, axis=(1, 2)) * np.linalg.norm(Vinv, axis=(1, 2))
+        check = ~(np.isfinite(cond) & (cond < _COND_LIMIT))
+        if check.any():
+            cond[check] = np.linalg.cond(V[check])
+    return Vinv, cond
+
+
 def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_intensity: float,
               seeds: Sequence[np.random.SeedSequence], source: Sequence[int], rows: Sequence[int] | None = None,
               initial: str = "steady", unbalance: bool = True, noise: bool = True, noise_model: str = "zoh",
-              method: str = "auto", return_noise: bool = False, progress_cb=None):
+              method: str = "auto", return_noise: bool = False, progress_cb=None, reduce=None):
     """Simulate C systems of equal size at once (the engine of :func:`simulate` and the sweep).
 
     ``seeds[source[c]]`` seeds case c (cases sharing a source share their random draws).  Returns
     ``(out, u)`` with ``out`` (C, N, R) the state rows ``rows`` (all 2n when None) and ``u`` the held
     noise samples (C, N) [N] (``"zoh"`` with noise and ``return_noise``) or None.  Inputs are assumed
-    validated by the caller.  ``progress_cb(fraction)`` is called after each block of time steps
-    with the fraction of the whole batch's work it completed.
+    validated by the caller.  ``progress_cb(fraction)`` is called as the work proceeds with the
+    fraction of the whole batch's work just completed.  With ``reduce``, a function mapping the
+    records (c, N, R) of some cases to an array (c, ...), the records are handed to it in chunks of
+    cases (small enough to stay in cache) and ``out`` is the stack of its results in case order
+    instead of the records themselves (e.g. the sweep's spectra, without a C x N array).  Each
+    result is copied at once, so ``reduce`` may return (and reuse) its own buffer; the records it
+    is given are a buffer too, valid during the call only.
     """
     C = len(systems)
     N = int(n_samples)
@@ -209,8 +417,6 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
     m = A.shape[1]
     rows = np.arange(m) if rows is None else np.asarray(rows, int)
     Omega = np.array([s.speed for s in systems], float)
-    d = discretise_stack(A, B, E, Omega, dt)
-    Phi, Gn, Gu = d.Phi, d.Gamma_n, d.Gamma_u
     theta = Omega * dt  # phase advance of n(t) per sample [rad]
 
     # ---- random draws: per source, noise record then initial-state normals
@@ -222,20 +428,12 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
             rng = np.random.default_rng(seeds[k])
             w_src[k] = rng.standard_normal(N) if noise_model == "zoh" else rng.standard_normal((N, m))
             xi0_src[k] = rng.standard_normal(m)
-    # noise input matrix in state coordinates: zoh (C, m, 1) per unit normal; continuous (C, m, m)
-    if noise and noise_model == "zoh":
-        Gw = Gu * math.sqrt(W * fs)
-    elif noise:
-        Gw = _sqrt_psd(W * van_loan_stack(A, B, dt))
-    else:
-        Gw = None
 
     # ---- modal decomposition and choice of route
     lam, V = np.linalg.eig(A)
     lam = lam.astype(complex)
     V = V.astype(complex)
-    with np.errstate(all="ignore"):
-        cond = np.linalg.cond(V)
+    Vinv, cond = _inverse_and_condition(V)
     modal_ok = np.isfinite(cond) & (cond < _COND_LIMIT)
     if method == "modal":
         if not modal_ok.all():
@@ -243,9 +441,26 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
         modal_ok[:] = True
     elif method == "dense":
         modal_ok[:] = False
-    Vinv = np.empty_like(V)
-    if modal_ok.any():
-        Vinv[modal_ok] = np.linalg.inv(V[modal_ok])
+    mc = np.flatnonzero(modal_ok)
+    dc = np.flatnonzero(~modal_ok)
+    # exact ZOH discretisation: the dense route takes Phi, Gamma_n, Gamma_u from one augmented
+    # matrix exponential (rotorlib.discretise); the modal route needs mu = e^{lambda dt} and the modal
+    # noise gains V^-1 Gamma_u = phi1(lambda dt) dt V^-1 B, phi1(x) = (e^x - 1) / x, in closed form.
+    if dc.size:
+        d = discretise_stack(A[dc], B[dc], E[dc], Omega[dc], dt)
+    if mc.size:
+        xl = lam[mc] * dt
+        with np.errstate(all="ignore"):
+            phi1 = np.where(xl == 0, 1.0, np.expm1(xl) / np.where(xl == 0, 1.0, xl))
+        bu = (Vinv[mc] @ B[mc])[..., 0]  # V^-1 B, (c, m)
+        gu = phi1 * dt * bu  # V^-1 Gamma_u
+    # noise input matrix in state coordinates: zoh (dense cases, m, 1) per unit normal; continuous (C, m, m)
+    Gw = None
+    if noise and noise_model == "zoh" and dc.size:
+        Gw = np.empty((C, m, 1))
+        Gw[dc] = d.Gamma_u * math.sqrt(W * fs)
+    elif noise and noise_model == "continuous":
+        Gw = _sqrt_psd(W * van_loan_stack(A, B, dt))
 
     # ---- initial state
     x0 = np.zeros((C, m))
@@ -255,17 +470,26 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
             x0 += np.concatenate([qh.real, np.real(1j * Omega[:, None] * qh)], axis=1)
         if noise:
             X = np.empty((C, m, m))
-            if modal_ok.any():
-                Bq = Gu if noise_model == "zoh" else B
-                X[modal_ok] = _stationary_modal(lam[modal_ok], Vinv[modal_ok], V[modal_ok], Bq[modal_ok],
-                                                dt, noise_model, W, fs)
-            for c in np.flatnonzero(~modal_ok):
+            if mc.size:
+                X[mc] = _stationary_from_gains(lam[mc], gu if noise_model == "zoh" else bu, V[mc], dt,
+                                               noise_model, W, fs)
+            for c in dc:
                 X[c] = noise_covariance(systems[c], W, fs=fs, noise_model=noise_model)
             xi0 = np.stack([xi0_src[k] for k in src])
             x0 += (_sqrt_psd(X) @ xi0[:, :, None])[:, :, 0]
 
-    out = np.empty((C, N, len(rows)))
     k_all = np.arange(N)
+    R = len(rows)
+    result: list[np.ndarray | None] = [None]
+
+    def emit(cases, y, count=True):
+        """Hand on the records y (len(cases), N, R) of ``cases`` (reduced if asked)."""
+        r = y if reduce is None else np.asarray(reduce(y))
+        if result[0] is None:
+            result[0] = np.empty((C,) + r.shape[1:], r.dtype)
+        result[0][cases] = r
+        if count and progress_cb is not None:
+            progress_cb(len(cases) / C)
 
     def phases(cases, k0, k1):
         """Omega t_k mod 2 pi from the integer step count, shape (T, c)."""
@@ -293,7 +517,6 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
     #   z_p[k] = alpha e^{j k theta} / (e^{j theta} - mu) + beta e^{-j k theta} / (e^{-j theta} - mu),
     # alpha, beta = (a -/+ j b) / 2 for the modal input a cos + b sin; the recurrence then runs the
     # noise and the transient z_0 - z_p[0] only.
-    mc = np.flatnonzero(modal_ok)
     if mc.size:
         lm = lam[mc]
         keep = lm.imag >= 0.0
@@ -305,87 +528,44 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
         weight = np.where(kept, np.where(lsel.imag > 0, 2.0, 1.0), 0.0)
         mu = np.where(kept, np.exp(lsel * dt), 0.0)
         Vi_sel = np.take_along_axis(Vinv[mc], sel[:, :, None], axis=1)  # (c, K, m)
-        Gw_m = (Vi_sel @ Gw[mc]) if noise else None
+        if noise and noise_model == "zoh":
+            Gw_m = np.take_along_axis(gu, sel, axis=1)[:, :, None] * math.sqrt(W * fs)  # (c, K, 1)
+        elif noise:
+            Gw_m = Vi_sel @ Gw[mc]
         z = (Vi_sel @ x0[mc][:, :, None])[:, :, 0]
         Vout = np.take_along_axis(V[mc][:, rows, :], sel[:, None, :], axis=2) * weight[:, None, :]
         Yc = None
         if unbalance:
-            ab = Vi_sel @ Gn[mc]  # (c, K, 2)
+            ab = Vi_sel @ E[mc]  # (c, K, 2): modal inputs a cos + b sin of n(t)
             alpha = 0.5 * (ab[:, :, 0] - 1j * ab[:, :, 1])
             beta = 0.5 * (ab[:, :, 0] + 1j * ab[:, :, 1])
-            ej = np.exp(1j * theta[mc])[:, None]
-            zp_plus = np.where(kept, alpha / (ej - mu), 0.0)
-            zp_minus = np.where(kept, beta / (np.conj(ej) - mu), 0.0)
+            jO = 1j * Omega[mc][:, None]
+            zp_plus = np.where(kept, alpha / (jO - lsel), 0.0)
+            zp_minus = np.where(kept, beta / (-jO - lsel), 0.0)
             z = z - (zp_plus + zp_minus)
             # output rows: Re(Vout z_p[k]) = Re(Yc e^{j k theta})
             Yc = np.einsum("crk,ck->cr", Vout, zp_plus) + np.conj(np.einsum("crk,ck->cr", Vout, zp_minus))
-        if Yc is not None:  # cos / sin of Omega t_k once per distinct speed
-            th_u, th_inv = np.unique(theta[mc], return_inverse=True)
-        # zoh noise enters mode j as g_j u_k.  When no kept g_j vanishes, run zeta_j = z_j / g_j instead,
-        # whose input is the same real sample u_k for every mode of a case (no input array to build),
-        # and fold g_j into the output weights.
-        zeta = False
-        if noise and noise_model == "zoh":
-            g = Gw_m[:, :, 0]
-            ga = np.where(kept, np.abs(g), np.inf)
-            if np.all(ga > 1e-14 * np.max(np.where(kept, np.abs(g), 0.0), axis=1, keepdims=True)):
-                zeta = True
-                gdiv = np.where(kept, g, 1.0)
-                z = z / gdiv
-                Vout = Vout * gdiv[:, None, :]
-        # Re(sum_k V z) = sum_k (V.re z.re - V.im z.im): interleave to match complex128 memory layout
-        Vout_re = np.stack([Vout.real, -Vout.imag], axis=-1).reshape(mc.size, len(rows), 2 * K).transpose(0, 2, 1).copy()
-        wblk = np.empty((_BLOCK, mc.size, K), complex)
-        Gw_ri = Gw_m[:, :, 0].copy().view(float).reshape(mc.size, K, 2) if (noise and noise_model == "zoh") else None
         if noise:
             keys = sorted(w_src)
             w_all = np.stack([w_src[k] for k in keys])  # (sources, N[, m])
             src_mc = np.searchsorted(keys, src[mc])
-        for k0 in range(0, N, _BLOCK):
-            k1 = min(N, k0 + _BLOCK)
-            T = k1 - k0
-            Z = np.empty((T, mc.size, K), complex)
-            Z[0] = z
-            if zeta:
-                wk = w_all[:, k0:k1][src_mc].T[:, :, None]  # (T, c, 1), real
-                Zre = Z.view(float)[:, :, 0::2]  # real parts, (T, c, K)
-                for t in range(1, T):
-                    np.multiply(mu, Z[t - 1], out=Z[t])
-                    Zre[t] += wk[t - 1]
-                z = mu * Z[-1]
-                z.real += wk[-1]
-            elif noise:
-                U = wblk[:T]
-                if noise_model == "zoh":
-                    wk = w_all[:, k0:k1][src_mc].T  # (T, c)
-                    # real arithmetic on the (re, im) pairs: no casting of the real samples to complex
-                    np.multiply(wk[:, :, None, None], Gw_ri[None], out=U.view(float).reshape(T, mc.size, K, 2))
-                else:
-                    xi = np.swapaxes(w_all[:, k0:k1][src_mc], 0, 1)  # (T, c, m)
-                    np.einsum("ckj,tcj->tck", Gw_m, xi, out=U)
-                for t in range(1, T):
-                    np.multiply(mu, Z[t - 1], out=Z[t])
-                    Z[t] += U[t - 1]
-                z = mu * Z[-1] + U[-1]
-            else:
-                for t in range(1, T):
-                    np.multiply(mu, Z[t - 1], out=Z[t])
-                z = mu * Z[-1]
-            y = np.matmul(Z.view(float).transpose(1, 0, 2), Vout_re)  # Re(Vout z) as a real product
-            if Yc is not None:
-                ph = np.mod(k_all[None, k0:k1] * th_u[:, None], _TWO_PI)  # (speeds, T)
-                cs, sn = np.cos(ph)[th_inv][:, :, None], np.sin(ph)[th_inv][:, :, None]
-                y += Yc.real[:, None, :] * cs - Yc.imag[:, None, :] * sn
-            if k0 == 0:
-                y[:, 0, :] = x0[mc][:, rows]  # the initial state itself, not its modal round trip
-            out[mc, k0:k1, :] = y
-            if progress_cb is not None:
-                progress_cb(T / N * mc.size / C)
+        if not noise or noise_model == "zoh":
+            # a scalar input per case (the held sample u_k, or none): blocked exact solution
+            g = np.where(kept, Gw_m[:, :, 0], 0.0) if noise else None
+            for idx, y in _modal_blocks(lsel * dt, kept, z, g, Vout, Yc, theta[mc], w_all if noise else None,
+                                        src_mc if noise else np.zeros(mc.size, int), N):
+                y[:, 0, :] = x0[mc[idx]][:, rows]  # the initial state itself, not its modal round trip
+                emit(mc[idx], y)
+        else:
+            y = np.empty((mc.size, N, R))
+            _modal_steps(mu, z, Gw_m, Vout, Yc, theta[mc], w_all, src_mc, N, y, np.arange(mc.size), x0[mc][:, rows],
+                         None if progress_cb is None else (lambda f: progress_cb(f * mc.size / C)))
+            emit(mc, y, count=False)
 
     # ---- dense route: x_{k+1} = Phi x_k + u_k, harmonic input sampled step by step
-    dc = np.flatnonzero(~modal_ok)
     if dc.size:
-        Ph = Phi[dc]
+        y = np.empty((dc.size, N, R))
+        Ph = d.Phi
         x = x0[dc].copy()
         for k0 in range(0, N, _BLOCK):
             k1 = min(N, k0 + _BLOCK)
@@ -393,21 +573,22 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
             if noise:
                 U += drive(dc, None, Gw[dc], k0, k1)
             if unbalance:
-                U += drive(dc, Gn[dc], None, k0, k1)
+                U += drive(dc, d.Gamma_n, None, k0, k1)
             X = np.empty_like(U)
             X[0] = x
             for t in range(1, k1 - k0):
                 np.einsum("cij,cj->ci", Ph, X[t - 1], out=X[t])
                 X[t] += U[t - 1]
             x = np.einsum("cij,cj->ci", Ph, X[-1]) + U[-1]
-            out[dc, k0:k1, :] = np.swapaxes(X[:, :, rows], 0, 1)
+            y[:, k0:k1, :] = np.swapaxes(X[:, :, rows], 0, 1)
             if progress_cb is not None:
                 progress_cb((k1 - k0) / N * dc.size / C)
+        emit(dc, y, count=False)
 
     u = None
     if return_noise and noise and noise_model == "zoh":
         u = np.stack([w_src[k] for k in src]) * math.sqrt(W * fs)
-    return out, u
+    return result[0], u
 
 
 def check_fs(fs: float, highest_hz: float, what: str) -> None:

@@ -22,6 +22,7 @@ the tests), and white noise of variance s^2 sampled at fs reads 2 s^2 / fs.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -49,6 +50,31 @@ def _check_x(x, axis: int) -> np.ndarray:
     return x
 
 
+def _window_arrays(window, N: int) -> tuple[np.ndarray, np.ndarray]:
+    """The window (N,) and the per-bin gain (N//2 + 1,): 2 / sum(w), 1 / sum(w) at DC and Nyquist."""
+    w = scipy.signal.get_window(window, N)
+    gain = np.full(N // 2 + 1, 2.0 / w.sum())
+    gain[0] = 1.0 / w.sum()
+    if N % 2 == 0:
+        gain[-1] = 1.0 / w.sum()
+    w.flags.writeable = False
+    gain.flags.writeable = False
+    return w, gain
+
+
+_window_cached = functools.lru_cache(maxsize=16)(_window_arrays)  # a sweep asks for the same one per chunk
+
+
+def _window(window, N: int) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        try:
+            return _window_cached(window, N)
+        except TypeError:  # an unhashable spec (e.g. a list) is not cached
+            return _window_arrays(window, N)
+    except (ValueError, TypeError) as exc:
+        raise ValueError(f"window={window!r} is not allowed: {exc}") from None
+
+
 def amplitude_spectrum(x, fs: float, window: str | tuple = "hann", axis: int = -1):
     """Single-sided amplitude spectrum: a sine of amplitude a on a bin reads a.
 
@@ -71,20 +97,47 @@ def amplitude_spectrum(x, fs: float, window: str | tuple = "hann", axis: int = -
     fs = _check_fs(fs)
     x = _check_x(x, axis)
     N = x.shape[axis]
-    try:
-        w = scipy.signal.get_window(window, N)
-    except (ValueError, TypeError) as exc:
-        raise ValueError(f"window={window!r} is not allowed: {exc}") from None
-    shape = [1] * x.ndim
-    shape[axis] = N
-    X = np.fft.rfft(x * w.reshape(shape), axis=axis)
-    amp = np.abs(X) / w.sum()
-    scale = np.full(N // 2 + 1, 2.0)
-    scale[0] = 1.0
-    if N % 2 == 0:
-        scale[-1] = 1.0
-    shape[axis] = N // 2 + 1
-    return np.fft.rfftfreq(N, 1.0 / fs), amp * scale.reshape(shape)
+    w, gain = _window(window, N)
+    amp = _amplitude_last_axis(np.moveaxis(x, axis, -1), w, gain)
+    return np.fft.rfftfreq(N, 1.0 / fs), np.ascontiguousarray(np.moveaxis(amp, -1, axis))
+
+
+def _amplitude_last_axis(x: np.ndarray, w: np.ndarray, gain: np.ndarray, work: dict | None = None) -> np.ndarray:
+    """|rfft(x w)| gain along the last axis: the arithmetic of :func:`amplitude_spectrum`.
+
+    ``work`` (a dict, empty at first) keeps the windowed copy, the transform and the result between
+    calls on records of one shape, so that a caller transforming many chunks (the sweep) does not
+    touch fresh memory each time; the returned array is then that buffer, overwritten by the next
+    call.
+    """
+    if work is None:
+        amp = np.abs(np.fft.rfft(x * w, axis=-1))
+        amp *= gain
+        return amp
+    if x.shape not in work:
+        work[x.shape] = (np.empty(x.shape), np.empty(x.shape[:-1] + gain.shape, complex), np.empty(x.shape[:-1] + gain.shape))
+    xw, X, amp = work[x.shape]
+    np.multiply(x, w, out=xw)
+    np.fft.rfft(xw, axis=-1, out=X)
+    np.abs(X, out=amp)
+    amp *= gain
+    return amp
+
+
+def _amplitude_reducer(window, N: int):
+    """``f(records)``: the amplitude spectra (c, N//2 + 1) of ``records[:, :, 0]`` (c, N, R), as
+    :func:`amplitude_spectrum` computes them, with work buffers kept between calls (a sweep hands
+    its records over chunk by chunk).  The result is overwritten by the next call; copy it."""
+    w, gain = _window(window, N)
+    work: dict = {}
+
+    def reduce(records: np.ndarray) -> np.ndarray:
+        amp = _amplitude_last_axis(records[:, :, 0], w, gain, work)
+        if not np.all(np.isfinite(amp)):
+            raise ValueError("x is not allowed; it holds non-finite values")
+        return amp
+
+    return reduce
 
 
 def welch_psd(x, fs: float, nperseg: int | None = None, window: str | tuple = "hann", noverlap: int | None = None,

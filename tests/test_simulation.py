@@ -293,3 +293,125 @@ def test_mode_without_noise_input_takes_the_general_modal_path():
     # DOF b sees only the unbalance: its record is the deterministic steady state
     q_hat_b = 0.2 * (-1j) / (-(5.0**2) * 3.0 + 1j * 5.0 * 18.0 + 900.0)
     assert np.max(np.abs(a.q[:, 1] - np.real(q_hat_b * np.exp(1j * 5.0 * a.t)))) <= 1e-9 * abs(q_hat_b)
+
+
+# --------------------------------------------------------------------------- blocked exact solution
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from rotorlib.simulation import _modal_blocks, _modal_steps  # noqa: E402
+
+
+def _direct_modal(lam_dt, kept, z0, g, Vout, Yc, theta, w_all, src, N):
+    """z_{k+1} = mu z_k + g w_k one case and one step at a time: the reference for _modal_blocks."""
+    mu = np.where(kept, np.exp(lam_dt), 0.0)
+    out = np.empty((z0.shape[0], N, Vout.shape[1]))
+    for c in range(z0.shape[0]):
+        z = z0[c].copy()
+        for k in range(N):
+            out[c, k] = np.real(Vout[c] @ z)
+            if Yc is not None:
+                out[c, k] += np.real(Yc[c] * np.exp(1j * np.mod(k * theta[c], TWO_PI)))
+            z = mu[c] * z + (0.0 if g is None else g[c] * w_all[src[c], k])
+    return out
+
+
+def _random_modes(rng, c, K, R, sources, N, harmonic, with_input):
+    cplx = lambda *shape: rng.standard_normal(shape) + 1j * rng.standard_normal(shape)  # noqa: E731
+    lam_dt = -rng.uniform(1e-3, 3.0, (c, K)) + 1j * rng.uniform(0.0, np.pi, (c, K))
+    lam_dt[:, -1] = lam_dt[:, -1].real  # a real mode in every case
+    kept = rng.random((c, K)) < 0.8
+    kept[:, 0] = True
+    z0 = np.where(kept, cplx(c, K), 0.0)
+    g = np.where(kept, cplx(c, K), 0.0) if with_input else None
+    Vout = cplx(c, R, K) * kept[:, None, :]
+    Yc = cplx(c, R) if harmonic else None
+    theta = rng.uniform(0.01, np.pi, c)
+    w_all = rng.standard_normal((sources, N))
+    src = rng.integers(0, sources, c)
+    return lam_dt, kept, z0, g, Vout, Yc, theta, w_all, src, N
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), c=st.integers(1, 4), K=st.integers(1, 5), R=st.integers(1, 3),
+       sources=st.integers(1, 3), N=st.integers(1, 150), block=st.integers(1, 40),
+       chunk=st.sampled_from([1, 3000, 1 << 20]), state=st.sampled_from([1, 1 << 22]), harmonic=st.booleans(),
+       with_input=st.booleans())
+def test_blocked_solution_equals_the_step_by_step_recurrence(seed, c, K, R, sources, N, block, chunk, state, harmonic,
+                                                              with_input):
+    """For any sizes, block length and chunking: the blocked exact solution is the recurrence, to rounding."""
+    args = _random_modes(np.random.default_rng(seed), c, K, R, sources, N, harmonic, with_input)
+    ref = _direct_modal(*args)
+    out = np.full_like(ref, np.nan)
+    seen = []
+    for idx, y in _modal_blocks(*args, block=block, chunk_bytes=chunk, state_bytes=state):
+        assert y.shape == (len(idx), N, R)
+        out[idx] = y
+        seen.extend(idx.tolist())
+    assert sorted(seen) == list(range(c))  # every case exactly once
+    scale = np.max(np.abs(ref), axis=1, keepdims=True)
+    assert np.all(np.abs(out - ref) <= 1e-12 * scale)
+
+
+def test_blocked_solution_equals_the_vector_input_recurrence_on_the_paper_model():
+    """The sweep's route against the step-by-step modal recurrence it replaced (kept for vector
+    inputs), on the paper model's own modes, noise record and steady start, over a full 10 s record."""
+    p = rotorlib.Parameters()
+    systems = [rotorlib.assemble(rotorlib.faults.apply_fault(p, f, 0.5), TWO_PI * hz)
+               for f in ("none", "k1", "c2") for hz in (20.0, 100.0)]
+    captured = {}
+    import rotorlib.simulation as sim
+
+    real_blocks = sim._modal_blocks
+
+    def spy(*args, **kw):
+        captured["args"] = args
+        return real_blocks(*args, **kw)
+
+    sim._modal_blocks = spy
+    try:
+        seeds = [case_seed(0, TWO_PI * hz) for hz in (20.0, 100.0)]
+        run_batch(systems, 10_000, 1000.0, noise_intensity=p.noise_intensity, seeds=seeds, source=[0, 1] * 3, rows=[1, 4])
+    finally:
+        sim._modal_blocks = real_blocks
+    lam_dt, kept, z0, g, Vout, Yc, theta, w_all, src, N = captured["args"]
+    blocked = np.empty((len(systems), N, Vout.shape[1]))
+    for idx, y in _modal_blocks(*captured["args"]):
+        blocked[idx] = y
+    steps = np.empty_like(blocked)
+    _modal_steps(np.where(kept, np.exp(lam_dt), 0.0), z0, g[:, :, None], Vout, Yc, theta, w_all[:, :, None], src, N,
+                 steps, np.arange(len(systems)), blocked[:, 0, :])
+    assert np.all(np.abs(blocked - steps) <= 1e-12 * np.max(np.abs(steps), axis=1, keepdims=True))
+
+
+@pytest.mark.parametrize("reading", ["pt-BR", "en"])
+def test_modal_route_matches_dense_route_on_random_faults_to_rounding(reading):
+    """Zero start (no covariance draw), unbalance + ZOH noise: the modal route (closed-form modal
+    gains, blocked solution) against the dense matrix-exponential recurrence, case by case."""
+    rng = np.random.default_rng(7)
+    p = rotorlib.Parameters.for_reading(reading)
+    systems = [rotorlib.assemble(rotorlib.faults.apply_fault(p, f, float(rng.uniform(0, 0.9))), float(rng.uniform(20, 1000)))
+               for f in rotorlib.FAULTS]
+    seeds = [np.random.SeedSequence(3), np.random.SeedSequence(4)]
+    kw = dict(noise_intensity=p.noise_intensity, seeds=seeds, source=[0, 1, 0, 1, 1], initial="zero")
+    a, ua = run_batch(systems, 3000, 1000.0, method="modal", return_noise=True, **kw)
+    b, ub = run_batch(systems, 3000, 1000.0, method="dense", return_noise=True, **kw)
+    assert np.array_equal(ua, ub)
+    assert np.all(np.abs(a - b) <= 1e-11 * np.max(np.abs(b), axis=1, keepdims=True))
+
+
+def test_reduce_hands_on_every_case_once_and_is_bit_identical():
+    s = [rotorlib.assemble(rotorlib.Parameters(k1=k), sp) for k in (9e4, 5e4) for sp in (60.0, 300.0)]
+    seeds = [np.random.SeedSequence(1), np.random.SeedSequence(2)]
+    kw = dict(noise_intensity=1e-4, seeds=seeds, source=[0, 1, 0, 1], rows=[1, 4])
+    full, _ = run_batch(s, 2000, 1000.0, **kw)
+    calls = []
+
+    def reduce(y):
+        calls.append(len(y))
+        return y[:, :, 1] ** 2
+
+    red, _ = run_batch(s, 2000, 1000.0, reduce=reduce, **kw)
+    assert sum(calls) == 4 and np.array_equal(red, full[:, :, 1] ** 2)
+    again, _ = run_batch(s, 2000, 1000.0, **kw)
+    assert np.array_equal(again, full)  # same seeds, same arrays, bit for bit
