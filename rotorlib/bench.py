@@ -21,6 +21,7 @@ on a shared machine change every number here.
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import os
 import sys
 import time
@@ -72,11 +73,18 @@ def run(quick: bool = False, repeats: int | None = None, rk45_seconds: float | N
           f"unbalance + ZOH noise (W = {p.noise_intensity:g} N^2 s), reading {p.reading}, model 'paper'")
 
     sweep(progress=False)  # warm-up (imports, caches)
-    t_sweep, res = _median_time(lambda: sweep(progress=False), repeats)
+    t_one, res = _median_time(lambda: sweep(progress=False), repeats)
     n_cases = len(res)
+    # the machine has 2 cores: the same sweep in two chunks on a 2-thread pool (numpy releases the GIL)
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        sweep(progress=False, executor=pool, chunk_size=(n_cases + 1) // 2)
+        t_two, res2 = _median_time(lambda: sweep(progress=False, executor=pool, chunk_size=(n_cases + 1) // 2), repeats)
+    chunk_diff = float(np.max(np.abs(res.amplitude - res2.amplitude)) / np.max(np.abs(res.amplitude)))
+    t_sweep = min(t_one, t_two)
     per_case = t_sweep / n_cases
-    print(f"\nwhole sweep: {n_cases} cases, median of {repeats}: {t_sweep:.3f} s  (target < 0.3 s on 2 cores)  "
-          f"-> {per_case * 1e3:.3f} ms per case inside the batch")
+    print(f"\nwhole sweep: {n_cases} cases, median of {repeats}: {t_one:.3f} s on 1 thread, {t_two:.3f} s on 2 threads "
+          f"(spectra equal to {chunk_diff:.1e} of their maximum: batched BLAS rounding)  (target < 0.3 s on 2 cores)"
+          f"\n  -> {per_case * 1e3:.3f} ms per case inside the batch (the faster of the two; ratios below use it)")
 
     # accuracy of the sweep itself: noise off, every case's 1x line vs the analytic amplitude
     quiet = sweep(progress=False, noise=False)
@@ -155,7 +163,7 @@ def run(quick: bool = False, repeats: int | None = None, rk45_seconds: float | N
     print("lsim: interp=True (first-order hold) for its error, interp=False (held noise) for its timing and the "
           "'(ZOH)' error; RK45: one solve_ivp call per sample interval.")
     print(f"load average after: {tuple(round(x, 2) for x in os.getloadavg())}")
-    return dict(sweep_s=t_sweep, per_case_s=per_case, sweep_err=sweep_err, cases=rows, lsim_ratio=lsim_ratio,
+    return dict(sweep_s=t_sweep, sweep_one_thread_s=t_one, sweep_two_threads_s=t_two, per_case_s=per_case, sweep_err=sweep_err, cases=rows, lsim_ratio=lsim_ratio,
                 rk45_ratio=rk_ratio)
 
 
