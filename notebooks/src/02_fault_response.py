@@ -128,14 +128,17 @@ Each panel is one speed condition: the normal machine in black, each severity in
 lines mark the frequencies the paper discusses (20, 40, 80, 120, 140 Hz).
 '''),
     code('''
-paper_name = {"unbalance": "fig4_1_unbalance", "k1": "fig4_2_stiffness_k1"}.get(fault, f"fig_spectra_{fault}")
+# Stable names for the paper's setting; a variant (another model or reading) gets a suffix, so it
+# never overwrites the figures of the paper's setting.
+variant = "" if (model, reading) == ("paper", "pt-BR") else f"_{model}_{reading}"
+paper_name = {"unbalance": "fig4_1_unbalance", "k1": "fig4_2_stiffness_k1"}.get(fault, f"fig_spectra_{fault}") + variant
 with plotting.style():
     fig = figures.plot_fault_spectra(result, fault, signatures.PAPER_FREQUENCIES_HZ)
     written = plotting.savefig(fig, f"{output_dir}/{paper_name}")
     plt.show()
     if fault != "none":
         fig = figures.plot_fault_variation(sig)
-        written += plotting.savefig(fig, f"{output_dir}/fig_fault_{fault}")
+        written += plotting.savefig(fig, f"{output_dir}/fig_fault_{fault}{variant}")
         plt.show()
 '''),
     md('''
@@ -147,7 +150,7 @@ machine's resonance peaks), the amplitudes and the variations, plus every settin
     code('''
 # NBVAL_CHECK_OUTPUT
 summary = {"settings": result.settings, "signature": sig.to_dict()}
-written.append(plotting.save_json(summary, f"{output_dir}/fault_{fault}.json"))
+written.append(plotting.save_json(summary, f"{output_dir}/fault_{fault}{variant}.json"))
 root = plotting.repo_path()
 for path in written:
     print("wrote", path.relative_to(root).as_posix() if path.is_relative_to(root) else path.name)

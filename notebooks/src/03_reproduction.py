@@ -7,7 +7,7 @@ from nbbuild import code, md, write
 cells = [
     code('''
 # Parameters (papermill): literals only.
-models = ["paper", "derived"]     # models to compare (any registered in rotorlib.MODELS)
+models = ["paper", "derived", "fe"]  # models to compare (any registered in rotorlib.MODELS)
 readings = ["pt-BR", "en"]        # readings of Table 2.1's bearing entries
 severities = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
 speeds_hz = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0]
@@ -133,6 +133,28 @@ written.append(plotting.save_json({"settings": {"models": models, "readings": re
 root = plotting.repo_path()
 for path in written:
     print("wrote", path.relative_to(root).as_posix() if path.is_relative_to(root) else path.name)
+'''),
+    md('''
+## What a distributed-mass shaft changes
+
+`"fe"` is the paper rotor as a general finite-element rotor (`rotorlib.fe`): the same clamp, bearing
+and disk, but a Timoshenko shaft with its own mass, rotary inertia and gyroscopic terms, four
+elements per span. Against the massless `"derived"` model its modes move down a little and the
+unbalance response at each speed condition changes accordingly; the verdicts above show whether
+that changes any conclusion.
+'''),
+    code('''
+# NBVAL_CHECK_OUTPUT
+base = "derived" if "derived" in models else models[0]
+print(f"1x amplitude of y2 at the normal machine [µm], reading {readings[0]}")
+print("speed [Hz] " + "".join(f"{m:>12s}" for m in models))
+sigs = {m: signatures.fault_signature(results[m, readings[0]], "unbalance") for m in models}
+for j, f in enumerate(sigs[base].speeds_hz):
+    print(f"{f:10.0f} " + "".join(f"{1e6 * sigs[m].one_x[0, j]:12.4g}" for m in models))
+for m in models:
+    lam = rotorlib.modes(rotorlib.assemble(rotorlib.Parameters.for_reading(readings[0]), 60.0, model=m))
+    osc = lam.damped_hz[lam.damped_hz > 0][:4]
+    print(f"{m:12s} lowest modes at 60 rad/s [Hz]: " + ", ".join(f"{f:.2f}" for f in osc))
 '''),
     md('''
 ## Is C3 an artefact of the assumed shaft?
