@@ -13,7 +13,9 @@ from .faults import FAULTS, SweepResult, apply_fault, sweep
 from . import derived as _derived  # registers model="derived" (generated from rotorlib.derivation)
 from . import fe as _fe  # registers model="fe" and model="fe-massless" (general FE rotor)
 from .fe import Rotor
-from .campbell import critical_speeds, modal_analysis, stability_threshold, unbalance_response  # rotorlib.campbell is the module
+# rotorlib.campbell also has unbalance_response(source, speeds, node, dof), the response against speed;
+# it is not exported here, where it would shadow rotorlib.response.unbalance_response(system).
+from .campbell import critical_speeds, modal_analysis, stability_threshold
 
 __all__ = [
     "ASSUMPTIONS", "DOFS", "READINGS", "Parameters",
@@ -21,6 +23,6 @@ __all__ = [
     "StateSpace", "state_space",
     "Modes", "modes",
     "Simulation", "simulate", "FAULTS", "SweepResult", "apply_fault", "sweep",
-    "Rotor", "critical_speeds", "modal_analysis", "stability_threshold", "unbalance_response",
+    "Rotor", "critical_speeds", "modal_analysis", "stability_threshold",
 ]
 __version__ = "0.1.0"
