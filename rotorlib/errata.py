@@ -381,7 +381,7 @@ def errata(params: Parameters | None = None) -> tuple[Erratum, ...]:
     gp, gd = Om * P["G_2.11"][2, 5], Om * six.G[2, 5]
     rows.append(Erratum(
         "Eq 2.11", "gyroscopic P[ψ2, φ2] = -P[φ2, ψ2]", _tex(gp), _tex(gd), sp.sstr(gp), sp.sstr(gd),
-        "real error" if sp.simplify(gp + gd) == 0 else "correct",
+        _verdict(gp, gd),
         _df(base, sys_g) + "; " + _damp(base, sys_g),
         note="sign opposite to Eq 2.3-2.4 and to the forward unbalance of Eq 2.14 (it is spin "
              "about -x); the frequencies are unchanged (the transposed system has the same "
@@ -527,7 +527,7 @@ def errata_csv(params: Parameters | None = None) -> str:
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["equation", "entry", "printed", "derived", "verdict", "consequence_defaults",
                 f"consequence_L2_{UNEQUAL_L2:g}m", "note"])
-    for r in errata(params):
+    for r in errata(Parameters() if params is None else params):  # the same cache key as errata_markdown
         w.writerow([r.equation, r.entry, r.printed_text, r.derived_text, r.verdict, r.effect,
                     r.effect_unequal, r.note])
     return buf.getvalue()

@@ -135,6 +135,15 @@ class SweepResult:
     def __len__(self) -> int:
         return len(self.faults)
 
+    def conditions(self, fault: str) -> tuple[np.ndarray, np.ndarray]:
+        """(speeds [rad/s], severities) at which ``fault`` was run (no severities for ``"none"``)."""
+        fault = _check_fault(fault)
+        sel = np.array([f == fault for f in self.faults])
+        if not sel.any():
+            raise ValueError(f"fault={fault!r} is not in this sweep; it has {sorted(set(self.faults))}")
+        severities = np.unique(self.severities[sel]) if fault != "none" else np.array([])
+        return np.unique(self.speeds[sel]), severities
+
     def index(self, fault: str, severity: float | None, speed: float) -> int:
         """Case index of (fault, severity, speed [rad/s]); severity is ignored for ``"none"``."""
         fault = _check_fault(fault)
@@ -176,8 +185,7 @@ class SweepResult:
         cases = []
         for i, f in enumerate(self.faults):
             c = {"fault": f, "severity": float(self.severities[i]), "speed_rad_s": float(self.speeds[i]),
-                 "speed_hz": float(self.speeds[i] / (2 * np.pi)), "amplitude_1x": float(ones[i]),
-                 "rms_spectrum": float(np.sqrt(0.5 * np.sum(self.amplitude[i, 1:] ** 2)))}
+                 "speed_hz": float(self.speeds[i] / (2 * np.pi)), "amplitude_1x": float(ones[i])}
             if include_spectra:
                 c["amplitude"] = self.amplitude[i].tolist()
             cases.append(c)
@@ -259,6 +267,10 @@ def sweep(params: Parameters | None = None, faults: Sequence[str] = ("none",) + 
         raise ValueError(f"params={params!r} is not allowed; need a rotorlib.Parameters")
     if model not in MODELS:
         raise ValueError(f"model={model!r} is not allowed; choose one of {tuple(MODELS)}")
+    for name, flag in (("progress", progress), ("keep_time_series", keep_time_series), ("unbalance", unbalance),
+                       ("noise", noise)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise ValueError(f"{name}={flag!r} is not allowed; need True or False")
     if isinstance(faults, str):
         raise ValueError(f"faults={faults!r} is not allowed; need a sequence of names from {_ALLOWED}")
     faults = tuple(_check_fault(f) for f in faults)

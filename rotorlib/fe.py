@@ -292,8 +292,9 @@ class Rotor:
         free_names = tuple(self.dofs[i] for i in f)
         nf = len(f)
         massless = np.zeros(nf, dtype=bool)
-        if condense:
-            massless = ~(np.any(M != 0, axis=1) | np.any(C != 0, axis=1) | np.any(G != 0, axis=1))
+        if condense:  # no inertia, damping or gyroscopic coupling in its row or its column
+            used = [np.any(A != 0, axis=1) | np.any(A != 0, axis=0) for A in (M, C, G)]
+            massless = ~(used[0] | used[1] | used[2])
         m, s = np.flatnonzero(~massless), np.flatnonzero(massless)
         if m.size == 0:
             raise ValueError(f"rotor {self.name!r} has no DOF with mass; add disks, journal masses or shaft mass")
@@ -301,20 +302,25 @@ class Rotor:
         T[m, np.arange(m.size)] = 1.0
         if s.size:
             Kss = K[np.ix_(s, s)]
-            try:
-                X = scipy.linalg.solve(Kss, K[np.ix_(s, m)], assume_a="sym")
+            try:  # general solves: a cross-coupled bearing on a condensed node makes Kss unsymmetric
+                X = scipy.linalg.solve(Kss, K[np.ix_(s, m)])
+                Y = scipy.linalg.solve(Kss.T, K[np.ix_(m, s)].T)
             except (scipy.linalg.LinAlgError, ValueError):
                 raise ValueError(
                     f"rotor {self.name!r}: the massless DOFs are not restrained (singular stiffness); "
                     "check the boundary conditions"
                 ) from None
             T[s] = -X
-        # K_mm - K_ms K_ss^-1 K_sm; massless DOFs carry no bearing, so the skew (cross-coupled)
-        # part of K lives in K_mm and is kept as it is
-        Kr = K[np.ix_(m, m)] + K[np.ix_(m, s)] @ T[s] if s.size else K[np.ix_(m, m)].copy()
+        # exact static condensation: K_mm - K_ms K_ss^-1 K_sm, forces f_m - K_ms K_ss^-1 f_s
+        # (T^T f when K is symmetric); T recovers every free DOF from the kept ones
+        if s.size:
+            Kr = K[np.ix_(m, m)] + K[np.ix_(m, s)] @ T[s]
+            Sr, H1r = S[m] - Y.T @ S[s], H1[m] - Y.T @ H1[s]
+        else:
+            Kr, Sr, H1r = K[np.ix_(m, m)].copy(), S[m].copy(), H1[m].copy()
         red = Reduced(
             M=M[np.ix_(m, m)], C=C[np.ix_(m, m)], G=G[np.ix_(m, m)], K=Kr,
-            S=T.T @ S, H1=T.T @ H1, dofs=tuple(free_names[i] for i in m), T=T, free_dofs=free_names,
+            S=Sr, H1=H1r, dofs=tuple(free_names[i] for i in m), T=T, free_dofs=free_names,
         )
         self._cache[key] = red
         return red
@@ -480,7 +486,8 @@ def assemble_fe(params: Parameters | None = None, speed: float | None = None, **
     p = Parameters() if params is None else params
     if not isinstance(p, Parameters):
         raise ValueError(f"params={params!r} is not allowed; need a rotorlib.Parameters")
-    rotor = _cached_paper_rotor(p, tuple(sorted(rotor_kwargs.items())))
+    key = tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in rotor_kwargs.items()))
+    rotor = _cached_paper_rotor(p, key)
     model = "fe-massless" if rotor_kwargs.get("massless") else "fe"
     return _paper_first(rotor, p.Omega if speed is None else speed, p, model)
 

@@ -31,15 +31,15 @@ FAULT_TITLES = {
 
 
 def _unit(dof: str) -> tuple[float, str]:
-    return (1e6, "µm") if dof[0] in "yz" else (1e6, "µrad")
+    """Scale and unit of a DOF: rotations (psi, phi; FE names like "n3.phi" too) in µrad."""
+    rotation = dof.rsplit(".", 1)[-1].startswith(("psi", "phi"))
+    return (1e6, "µrad") if rotation else (1e6, "µm")
 
 
 def plot_fault_spectra(result: SweepResult, fault: str, targets_hz=(), fmax_hz: float | None = None,
                        title: str | None = None) -> plt.Figure:
     """Spectra at every speed condition: the normal machine (black) and each severity (colour)."""
-    faults = np.asarray(result.faults)
-    speeds = np.unique(result.speeds[faults == fault])
-    severities = np.unique(result.severities[faults == fault]) if fault != "none" else np.array([])
+    speeds, severities = result.conditions(fault)
     ncol = min(5, len(speeds))
     nrow = math.ceil(len(speeds) / ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(2.9 * ncol + 0.6, 2.5 * nrow + 0.9), sharex=True,
@@ -73,7 +73,8 @@ def plot_fault_spectra(result: SweepResult, fault: str, targets_hz=(), fmax_hz: 
 
 
 def plot_fault_variation(sig: FaultSignature, title: str | None = None) -> plt.Figure:
-    """Heat maps of the variation from normal [%]: the 1x peak, and the strongest resonance peak."""
+    """Heat maps of the variation from normal [%]: the 1x peak, and the lowest of the normal
+    spectrum's strongest resonance peaks (column 0 of ``sig.resonances_hz``)."""
     fig, axes = plt.subplots(1, 2, figsize=(11, 0.35 * len(sig.severities) + 2.6), squeeze=False)
     panels = [
         (sig.variation_1x, "1x peak (unbalance line)"),

@@ -62,6 +62,16 @@ class System:
     model: str
     dofs: tuple[str, ...] = DOFS
 
+    def __post_init__(self) -> None:
+        n = np.shape(self.M)[0] if np.ndim(self.M) == 2 else -1
+        shapes = {"M": (n, n), "C": (n, n), "G": (n, n), "Q": (n, n), "S": (n, 1), "H": (n, 2)}
+        for name, shape in shapes.items():
+            if np.shape(getattr(self, name)) != shape or n < 1:
+                raise ValueError(f"System.{name} has shape {np.shape(getattr(self, name))}; need {shape} "
+                                 f"for a system of n = {n} DOFs (M square)")
+        if len(self.dofs) != n:
+            raise ValueError(f"System.dofs has {len(self.dofs)} names for n = {n} DOFs; pass dofs=")
+
     @property
     def P(self) -> np.ndarray:
         """Damping-plus-gyroscopic matrix of Eq 2.11, ``C + speed * G``."""
@@ -175,6 +185,4 @@ def assemble(params: Parameters | None = None, speed: float | None = None, model
     out = MODELS[model](params, speed)
     M, C, G, Q, S, H = out[:6]
     dofs = tuple(out[6]) if len(out) > 6 else DOFS
-    if len(dofs) != M.shape[0]:
-        raise ValueError(f"model {model!r} returned {M.shape[0]} DOFs but {len(dofs)} DOF names")
     return System(M=M, C=C, G=G, Q=Q, S=S, H=H, speed=speed, params=params, model=model, dofs=dofs)

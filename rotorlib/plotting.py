@@ -17,7 +17,7 @@ from typing import Iterable
 import matplotlib
 import matplotlib.pyplot as plt
 
-__all__ = ["STYLE", "repo_path", "savefig", "save_json", "save_text", "style"]
+__all__ = ["STYLE", "close", "repo_path", "savefig", "save_json", "save_text", "style"]
 
 #: rcParams every figure of the project is drawn with.
 STYLE: dict[str, object] = {
@@ -71,11 +71,13 @@ def savefig(fig: "matplotlib.figure.Figure", stem: str | os.PathLike[str],
     """
     stem = repo_path(stem)
     stem.parent.mkdir(parents=True, exist_ok=True)
+    formats = tuple(formats)
+    for fmt in formats:  # all checked before anything is written
+        if fmt not in _METADATA:
+            raise ValueError(f"format={fmt!r} is not allowed; choose from {tuple(_METADATA)}")
     written = []
     with matplotlib.rc_context({"svg.hashsalt": STYLE["svg.hashsalt"]}):
         for fmt in formats:
-            if fmt not in _METADATA:
-                raise ValueError(f"format={fmt!r} is not allowed; choose from {tuple(_METADATA)}")
             target = stem.with_name(f"{stem.name}.{fmt}")
             fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
             try:

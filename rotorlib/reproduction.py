@@ -63,11 +63,12 @@ def _speed_column(sig: FaultSignature, hz: float) -> int | None:
     return int(hit[0]) if hit.size else None
 
 
-def _claim_1(sig: FaultSignature, threshold: float, proportional_tol: float) -> Verdict:
+def _claim_1(sig: FaultSignature, threshold: float, proportional_tol: float, sign: float) -> Verdict:
     j = _speed_column(sig, 20.0)
     if j is None or sig.severities.size == 0:
         return Verdict("C1", "cannot tell", "the sweep has no 20 Hz speed condition or no severity")
-    per_unit = sig.variation_1x[:, j] / (100.0 * sig.severities)
+    # the unbalance changes by sign * severity (Parameters.unbalance_fault_sign)
+    per_unit = sig.variation_1x[:, j] / (100.0 * sign * sig.severities)
     others = [k for k, f in enumerate(sig.targets_hz) if not np.isclose(f, 20.0)]
     other_var = np.abs(sig.variation_targets[:, j, others]).max() if others else 0.0
     proportional = bool(np.all(np.abs(per_unit - 1.0) <= proportional_tol))
@@ -113,7 +114,8 @@ def evaluate_claims(result: SweepResult, threshold: float = 10.0, proportional_t
     out = []
     if "unbalance" in have:
         sig = fault_signature(result, "unbalance")
-        out += [_claim_1(sig, threshold, proportional_tol), _claim_2(sig)]
+        sign = float(result.settings.get("params", {}).get("unbalance_fault_sign", 1.0))
+        out += [_claim_1(sig, threshold, proportional_tol, sign), _claim_2(sig)]
     else:
         out += [Verdict(c, "cannot tell", "the sweep has no unbalance fault") for c in ("C1", "C2")]
     if "k1" in have:

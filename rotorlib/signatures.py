@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.signal
 
-from .faults import FAULTS, SweepResult
+from .faults import SweepResult
 from .spectra import peak_amplitudes
 
 __all__ = ["PAPER_FREQUENCIES_HZ", "FaultSignature", "fault_signature", "resonance_peaks"]
@@ -44,8 +44,7 @@ def resonance_peaks(freqs: np.ndarray, amplitude: np.ndarray, count: int = 4,
     df = freqs[1] - freqs[0]
     distance = max(1, int(round(min_separation_hz / df)))
     # Peaks of a noisy spectrum: smooth the log amplitude over the separation band first.
-    width = max(1, distance)
-    smooth = np.convolve(np.log(np.maximum(amplitude, 1e-300)), np.ones(width) / width, mode="same")
+    smooth = np.convolve(np.log(np.maximum(amplitude, 1e-300)), np.ones(distance) / distance, mode="same")
     idx, _ = scipy.signal.find_peaks(smooth, distance=distance, prominence=0.5)
     # refine each smoothed peak to the highest raw bin near it (a narrow line is flattened by smoothing)
     lows = [max(i - distance, 0) for i in idx]
@@ -96,30 +95,39 @@ class FaultSignature:
         return self._variation(self.at_resonances)
 
     def to_dict(self) -> dict:
-        """JSON-friendly key numbers: peak frequencies, amplitudes and variations."""
-        def r(a):
-            return np.round(np.asarray(a, dtype=float), 6).tolist()
+        """JSON-friendly key numbers: peak frequencies, amplitudes and variations.
 
+        Amplitudes carry 6 significant digits, variations 3 decimals; a peak that does not exist
+        (fewer resonances than asked for) is ``null``.
+        """
         return {
             "fault": self.fault,
             "dof": self.dof,
-            "severities": r(self.severities),
-            "speeds_hz": r(self.speeds_hz),
-            "paper_frequencies_hz": r(self.targets_hz),
-            "resonance_peaks_hz": r(self.resonances_hz),
+            "severities": _json(self.severities, ".6g"),
+            "speeds_hz": _json(self.speeds_hz, ".6g"),
+            "paper_frequencies_hz": _json(self.targets_hz, ".6g"),
+            "resonance_peaks_hz": _json(self.resonances_hz, ".6g"),
             "amplitude_units": "m (rad for rotations), single-sided amplitude spectrum",
             "normal": {
-                "amplitude_1x": [float(f"{v:.6g}") for v in self.one_x[0]],
-                "amplitude_at_paper_frequencies": [[float(f"{v:.6g}") for v in row] for row in self.at_targets[0]],
-                "amplitude_at_resonances": [[float(f"{v:.6g}") for v in row] for row in self.at_resonances[0]],
+                "amplitude_1x": _json(self.one_x[0], ".6g"),
+                "amplitude_at_paper_frequencies": _json(self.at_targets[0], ".6g"),
+                "amplitude_at_resonances": _json(self.at_resonances[0], ".6g"),
             },
             "faulted": {
-                "amplitude_1x": [[float(f"{v:.6g}") for v in row] for row in self.one_x[1:]],
-                "variation_1x_percent": r(np.round(self.variation_1x, 3)),
-                "variation_at_paper_frequencies_percent": r(np.round(self.variation_targets, 3)),
-                "variation_at_resonances_percent": r(np.round(self.variation_resonances, 3)),
+                "amplitude_1x": _json(self.one_x[1:], ".6g"),
+                "variation_1x_percent": _json(self.variation_1x, ".3f"),
+                "variation_at_paper_frequencies_percent": _json(self.variation_targets, ".3f"),
+                "variation_at_resonances_percent": _json(self.variation_resonances, ".3f"),
             },
         }
+
+
+def _json(a, fmt: str):
+    """Nested lists of rounded floats, ``None`` for NaN (JSON has no NaN)."""
+    a = np.asarray(a, dtype=float)
+    if a.ndim == 0:
+        return float(format(float(a), fmt)) if np.isfinite(a) else None
+    return [_json(x, fmt) for x in a]
 
 
 def fault_signature(result: SweepResult, fault: str, targets_hz=PAPER_FREQUENCIES_HZ,
@@ -130,16 +138,12 @@ def fault_signature(result: SweepResult, fault: str, targets_hz=PAPER_FREQUENCIE
     half-width of the band searched around each frequency (default: 2 bins, enough for the Hann
     window's main lobe).  For ``fault="none"`` the severity axis is empty.
     """
-    if fault not in ("none",) + FAULTS:
-        raise ValueError(f"fault={fault!r} is not allowed; choose one of {('none',) + FAULTS}")
-    faults = np.asarray(result.faults)
-    if fault != "none" and not np.any(faults == fault):
-        raise ValueError(f"fault={fault!r} is not in this sweep; it has {sorted(set(result.faults))}")
-    speeds = np.unique(result.speeds[faults == fault])
-    severities = np.unique(result.severities[faults == fault]) if fault != "none" else np.array([])
+    if isinstance(resonances, bool) or not isinstance(resonances, (int, np.integer)) or resonances < 1:
+        raise ValueError(f"resonances={resonances!r} is not allowed; need an int >= 1")
+    speeds, severities = result.conditions(fault)
     targets = np.asarray(targets_hz, dtype=float)
     df = result.freqs[1] - result.freqs[0]
-    tol = 2.0 * df if tol_hz is None else float(tol_hz)
+    tol = 2.0 * df if tol_hz is None else tol_hz  # peak_amplitudes validates it
 
     res = []
     for sp in speeds:

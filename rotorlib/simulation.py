@@ -512,11 +512,12 @@ def run_batch(systems: Sequence[System], n_samples: int, fs: float, *, noise_int
                 U += np.einsum("ckj,tcj->tck", Gw_c, xi)
         return U
 
-    # ---- modal route: one-pole recurrences, one per kept mode.  The harmonic input is taken out
-    # by the exact periodic solution of the *discrete* modal recurrence,
-    #   z_p[k] = alpha e^{j k theta} / (e^{j theta} - mu) + beta e^{-j k theta} / (e^{-j theta} - mu),
+    # ---- modal route: one-pole recurrences, one per kept mode.  The harmonic input (an exact
+    # rotation, not held between samples) is taken out by the exact periodic solution of the
+    # continuous modal ODE,
+    #   z_p(t) = alpha e^{j Omega t} / (j Omega - lambda) + beta e^{-j Omega t} / (-j Omega - lambda),
     # alpha, beta = (a -/+ j b) / 2 for the modal input a cos + b sin; the recurrence then runs the
-    # noise and the transient z_0 - z_p[0] only.
+    # noise and the transient z_0 - z_p(0) only.
     if mc.size:
         lm = lam[mc]
         keep = lm.imag >= 0.0

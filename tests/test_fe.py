@@ -24,6 +24,7 @@ from rotorlib import campbell as cb
 from rotorlib import fe
 from rotorlib.elements import BearingElement, DiskElement, ShaftElement
 from rotorlib.fe import Rotor, paper_rotor
+from rotorlib.parameters import Parameters
 
 SCHEMA_EXAMPLE = {
     "name": "paper-massless",
@@ -299,3 +300,36 @@ def test_bad_input_messages():
     b = BearingElement(node=0, kyy=1.0)
     with pytest.raises(ValueError, match="node"):
         Rotor([ShaftElement(L=1, od=0.1)], bearings=[BearingElement(node=5)] + [b])
+
+
+def test_condensation_is_exact_with_a_cross_coupled_bearing_on_a_condensed_node():
+    """A bearing without journal mass on a massless-shaft node: that node is condensed, and its
+    cross-coupled (unsymmetric) stiffness must be condensed exactly, K_mm - K_ms K_ss^-1 K_sm,
+    with forces reduced by the same elimination."""
+    d = {"shaft": [{"L": 0.2, "od": 0.02, "id": 0.0, "E": 2.1e11, "nu": 0.3, "rho": 7850.0, "massless": True}
+                   for _ in range(2)],
+         "disks": [{"node": 2, "m": 5.0, "Id": 0.01, "Ip": 0.02, "e": 1e-5}],
+         "bearings": [{"node": 1, "kyy": 1e5, "kzz": 1e5, "kyz": 5e4, "kzy": -5e4}],
+         "boundary": {"0": "clamped"}}
+    r = Rotor.from_dict(d)
+    red = r.reduced()
+    _, _, _, K = r.matrices()
+    f = r.free_indices()
+    K = K[np.ix_(f, f)]
+    names = [r.dofs[i] for i in f]
+    m = [names.index(n) for n in red.dofs]
+    s = [i for i in range(len(f)) if i not in m]
+    assert s, "the bearing node should be condensed"
+    Kss_inv = np.linalg.inv(K[np.ix_(s, s)])
+    np.testing.assert_allclose(red.K, K[np.ix_(m, m)] - K[np.ix_(m, s)] @ Kss_inv @ K[np.ix_(s, m)],
+                               rtol=1e-12, atol=1e-12 * np.abs(K).max())
+    H1 = r.unbalance_matrix(1.0)[f]
+    np.testing.assert_allclose(red.H1, H1[m] - K[np.ix_(m, s)] @ Kss_inv @ H1[s], rtol=1e-12, atol=1e-30)
+
+
+def test_assemble_fe_takes_a_list_of_elements_per_span():
+    from rotorlib.fe import assemble_fe
+
+    a = assemble_fe(Parameters(), 60.0, elements_per_span=[2, 3])
+    b = assemble_fe(Parameters(), 60.0, elements_per_span=(2, 3))
+    np.testing.assert_array_equal(a.Q, b.Q)

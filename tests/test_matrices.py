@@ -148,7 +148,18 @@ def test_a_model_may_name_its_own_dofs_and_a_mismatch_is_refused():
     try:
         s = assemble(Parameters(), 1.0, model="test-tiny")
         assert s.dofs == ("a", "b") and s.dof_index("b") == 1
-        with pytest.raises(ValueError, match=r"model 'test-wrong' returned 2 DOFs but 1 DOF names"):
+        with pytest.raises(ValueError, match=r"System\.dofs has 1 names for n = 2 DOFs"):
             assemble(Parameters(), 1.0, model="test-wrong")
     finally:
         del MODELS["test-tiny"], MODELS["test-wrong"]
+
+
+def test_a_system_refuses_inconsistent_shapes():
+    from rotorlib import System
+
+    s = assemble(Parameters(), 60.0)
+    with pytest.raises(ValueError, match=r"System\.H has shape \(6, 1\); need \(6, 2\)"):
+        System(M=s.M, C=s.C, G=s.G, Q=s.Q, S=s.S, H=s.H[:, :1], speed=60.0, params=s.params, model="x")
+    with pytest.raises(ValueError, match=r"System\.dofs has 6 names for n = 2 DOFs"):
+        M = np.eye(2)
+        System(M=M, C=M, G=0 * M, Q=M, S=np.ones((2, 1)), H=np.zeros((2, 2)), speed=0.0, params=s.params, model="x")

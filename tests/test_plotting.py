@@ -30,7 +30,7 @@ def test_same_figure_same_bytes_and_no_dated_metadata(tmp_path):
 
 def test_unknown_format_is_refused_and_leaves_nothing_behind(tmp_path):
     with pytest.raises(ValueError, match=r"format='bmp' is not allowed; choose from \('png', 'svg', 'pdf'\)"):
-        plotting.savefig(_figure(), tmp_path / "fig", formats=("bmp",))
+        plotting.savefig(_figure(), tmp_path / "fig", formats=("png", "bmp"))
     assert list(tmp_path.iterdir()) == []
 
 
