@@ -18,7 +18,7 @@ justification, in :data:`ASSUMPTIONS`; the README's assumption table is printed 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any, Mapping
 
 import numpy as np
@@ -181,7 +181,8 @@ class Parameters:
     stiffness_fault_sign: float = -1.0  #: k -> k (1 + sign * severity)
     damping_fault_sign: float = -1.0  #: c -> c (1 + sign * severity)
     unbalance_fault_sign: float = 1.0  #: e -> e (1 + sign * severity)
-    reading: str = field(default="pt-BR", compare=True)  #: which reading the k, c came from
+    #: provenance label of k1, k2, c1, c2, set by :meth:`for_reading`; it does not change them
+    reading: str = "pt-BR"
 
     # ------------------------------------------------------------------------------------
     _POSITIVE = ("m1", "m2", "I2", "Ip", "L1", "L2", "Omega", "E", "d", "rho", "duration", "fs", "kappa")
