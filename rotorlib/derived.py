@@ -23,14 +23,13 @@ What the "derived" model is (see ``rotorlib.derivation.six_dof`` and ``figures/e
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from . import _derived_generated as _gen
 from .elements import shear_coefficient
 from .matrices import register_model
-from .parameters import Parameters
+from .parameters import Parameters, is_finite_real
 
 __all__ = ["THEORIES", "BEARING_ROTATIONS", "cowper_shear_coefficient", "shear_parameter",
            "derived_matrices"]
@@ -59,8 +58,7 @@ def shear_parameter(params: Parameters, length: float, kappa: float | None = Non
 
 
 def _check_kappa(kappa: object) -> float:
-    if isinstance(kappa, bool) or not isinstance(kappa, (int, float, np.integer, np.floating)) \
-            or not math.isfinite(kappa) or not kappa > 0:
+    if not is_finite_real(kappa) or not kappa > 0:
         raise ValueError(f"kappa={kappa!r} is not allowed; need a finite shear coefficient > 0")
     return float(kappa)
 

@@ -43,6 +43,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .parameters import check_real
+
 __all__ = [
     "ShaftElement",
     "DiskElement",
@@ -62,17 +64,7 @@ Z_PLANE = np.array([1, 3, 5, 7])
 _D = np.diag([-1.0, 1.0, -1.0, 1.0])
 
 
-def _check(name: str, value: Any, *, positive: bool = False, non_negative: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"{name}={value!r} is not allowed; need a finite real number")
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name}={value!r} is not allowed; need a finite real number")
-    if positive and not value > 0:
-        raise ValueError(f"{name}={value!r} is not allowed; need a value > 0")
-    if non_negative and not value >= 0:
-        raise ValueError(f"{name}={value!r} is not allowed; need a value >= 0")
-    return value
+_check = check_real  # the package's one real-number check (rotorlib.parameters)
 
 
 def _check_bool(name: str, value: Any) -> bool:

@@ -39,8 +39,8 @@ import numpy as np
 from tqdm import tqdm
 
 from .matrices import MODELS, assemble
-from .parameters import Parameters
-from .simulation import INITIAL_STATES, NOISE_MODELS, _real, case_seed, check_fs, run_batch
+from .parameters import Parameters, check_real, is_finite_real
+from .simulation import INITIAL_STATES, NOISE_MODELS, case_seed, check_fs, run_batch
 from .spectra import _amplitude_reducer, amplitude_spectrum, peak_amplitudes
 
 __all__ = ["FAULTS", "CONDITIONS", "PAPER_SEVERITIES", "apply_fault", "sweep", "SweepResult"]
@@ -70,8 +70,7 @@ def _check_fault(fault: Any) -> str:
 
 
 def _check_severity(severity: Any) -> float:
-    ok = isinstance(severity, (int, float, np.integer, np.floating)) and not isinstance(severity, bool)
-    if not ok or not math.isfinite(severity) or not 0.0 <= severity < 1.0:
+    if not is_finite_real(severity) or not 0.0 <= severity < 1.0:
         raise ValueError(f"severity={severity!r} is not allowed; need a finite number in [0, 1) (paper: 0.1 .. 0.9)")
     return float(severity)
 
@@ -280,12 +279,12 @@ def sweep(params: Parameters | None = None, faults: Sequence[str] = ("none",) + 
     if any(f != "none" for f in faults) and not sev:
         raise ValueError("severities=() is not allowed with a fault to sweep; need at least one")
     speeds_arr = params.speeds if speeds is None else np.atleast_1d(np.asarray(speeds, dtype=object))
-    speeds_t = tuple(_real("speeds", s, positive=True) for s in np.asarray(speeds_arr).tolist())
+    speeds_t = tuple(check_real("speeds", s, positive=True) for s in np.asarray(speeds_arr).tolist())
     if not speeds_t:
         raise ValueError("speeds=() is not allowed; need at least one speed [rad/s]")
-    duration = _real("duration", params.duration if duration is None else duration, positive=True)
-    fs = _real("fs", params.fs if fs is None else fs, positive=True)
-    W = _real("noise_intensity", params.noise_intensity if noise_intensity is None else noise_intensity, nonneg=True)
+    duration = check_real("duration", params.duration if duration is None else duration, positive=True)
+    fs = check_real("fs", params.fs if fs is None else fs, positive=True)
+    W = check_real("noise_intensity", params.noise_intensity if noise_intensity is None else noise_intensity, non_negative=True)
     if noise_model not in NOISE_MODELS:
         raise ValueError(f"noise_model={noise_model!r} is not allowed; choose one of {NOISE_MODELS}")
     if initial not in INITIAL_STATES:

@@ -23,7 +23,7 @@ from typing import Callable
 
 import numpy as np
 
-from .parameters import DOFS, Parameters
+from .parameters import DOFS, Parameters, is_finite_real
 
 __all__ = ["System", "MODELS", "assemble", "register_model"]
 
@@ -144,12 +144,9 @@ def register_model(name: str, builder: Callable[[Parameters, float], tuple]) -> 
 
 
 def _check_speed(speed: object) -> float:
-    if isinstance(speed, bool) or not isinstance(speed, (int, float, np.integer, np.floating)):
+    if not is_finite_real(speed) or speed < 0:
         raise ValueError(f"speed={speed!r} is not allowed; need a finite real number of rad/s >= 0")
-    speed = float(speed)
-    if not np.isfinite(speed) or speed < 0:
-        raise ValueError(f"speed={speed!r} is not allowed; need a finite real number of rad/s >= 0")
-    return speed
+    return float(speed)
 
 
 def assemble(params: Parameters | None = None, speed: float | None = None, model: str = "paper") -> System:

@@ -131,8 +131,25 @@ ASSUMPTIONS: dict[str, tuple[str, str, str]] = {
 }
 
 
-def _is_real(value: Any) -> bool:
-    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+def is_finite_real(value: Any) -> bool:
+    """True for a finite int or float (numpy scalars too), False for bool, complex, str, NaN, inf."""
+    return (isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+            and math.isfinite(value))
+
+
+def check_real(name: str, value: Any, *, positive: bool = False, non_negative: bool = False) -> float:
+    """``float(value)``, or ValueError naming ``name``, the value and what is allowed.
+
+    The one real-number check of the package: every module validates its scalar inputs with it
+    (or with :func:`is_finite_real` where its message says more, e.g. the unit).
+    """
+    if not is_finite_real(value):
+        raise ValueError(f"{name}={value!r} is not allowed; need a finite real number")
+    if positive and not value > 0:
+        raise ValueError(f"{name}={value!r} is not allowed; need a value > 0")
+    if non_negative and not value >= 0:
+        raise ValueError(f"{name}={value!r} is not allowed; need a value >= 0")
+    return float(value)
 
 
 @dataclass(frozen=True)
@@ -209,7 +226,7 @@ class Parameters:
 
     @classmethod
     def _check_real(cls, name: str, value: Any) -> None:
-        if not _is_real(value) or not math.isfinite(value):
+        if not is_finite_real(value):
             raise ValueError(f"Parameters.{name}={value!r} is not allowed; need a finite real number")
         if name in cls._POSITIVE and not value > 0:
             raise ValueError(f"Parameters.{name}={value!r} is not allowed; need a value > 0")
@@ -221,7 +238,7 @@ class Parameters:
     @staticmethod
     def _check_vector(name: str, value: Any) -> None:
         n = len(DOFS) if name == "S" else None
-        ok = isinstance(value, tuple) and all(_is_real(v) and math.isfinite(v) for v in value)
+        ok = isinstance(value, tuple) and all(is_finite_real(v) for v in value)
         if ok and n is not None and len(value) != n:
             ok = False
         if ok and name == "speeds_hz" and (len(value) == 0 or any(v <= 0 for v in value)):

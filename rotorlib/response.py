@@ -21,7 +21,6 @@ These are the closed forms the simulation is tested against, and that users can 
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,6 +28,7 @@ import scipy.linalg
 
 from .discretise import discretise_stack
 from .matrices import System
+from .parameters import is_finite_real
 from .statespace import state_space
 
 __all__ = [
@@ -48,8 +48,7 @@ def _check_system(system: object) -> System:
 
 
 def _check_intensity(noise_intensity: object) -> float:
-    ok = isinstance(noise_intensity, (int, float, np.integer, np.floating)) and not isinstance(noise_intensity, bool)
-    if not ok or not math.isfinite(noise_intensity) or noise_intensity < 0:
+    if not is_finite_real(noise_intensity) or noise_intensity < 0:
         raise ValueError(
             f"noise_intensity={noise_intensity!r} is not allowed; need a finite two-sided PSD >= 0 [N^2 s]"
         )
@@ -181,7 +180,7 @@ def noise_covariance(system: System, noise_intensity: float | None = None, fs: f
         X = scipy.linalg.solve_continuous_lyapunov(ss.A, -W * (ss.B @ ss.B.T))
     elif noise_model == "zoh":
         fs = s.params.fs if fs is None else fs
-        if isinstance(fs, bool) or not isinstance(fs, (int, float, np.integer, np.floating)) or not (math.isfinite(fs) and fs > 0):
+        if not is_finite_real(fs) or not fs > 0:
             raise ValueError(f"fs={fs!r} is not allowed; need a finite sample rate > 0 [Hz]")
         d = discretise_stack(ss.A[None], ss.B[None], ss.E[None], np.array([s.speed]), 1.0 / fs)
         G = d.Gamma_u[0]

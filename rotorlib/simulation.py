@@ -79,6 +79,7 @@ import numpy as np
 
 from .discretise import discretise_stack, state_space_stack, van_loan_stack
 from .matrices import System
+from .parameters import check_real
 from .response import noise_covariance, unbalance_amplitudes_stack
 
 __all__ = ["Simulation", "simulate", "run_batch", "case_seed", "check_fs", "NOISE_MODELS", "INITIAL_STATES", "METHODS"]
@@ -95,16 +96,6 @@ _TWO_PI = 2.0 * np.pi
 
 
 # --------------------------------------------------------------------------- validation helpers
-def _real(name: str, value: Any, *, positive: bool = False, nonneg: bool = False) -> float:
-    ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
-    if not ok or not math.isfinite(value):
-        raise ValueError(f"{name}={value!r} is not allowed; need a finite real number")
-    if positive and not value > 0:
-        raise ValueError(f"{name}={value!r} is not allowed; need a value > 0")
-    if nonneg and not value >= 0:
-        raise ValueError(f"{name}={value!r} is not allowed; need a value >= 0")
-    return float(value)
-
 
 def _choice(name: str, value: Any, allowed: Sequence[str]) -> str:
     if value not in allowed:
@@ -129,7 +120,7 @@ def case_seed(seed: int, speed: float) -> np.random.SeedSequence:
     seed=case_seed(seed, speed))`` reproduces a sweep case.
     """
     s = _seed_sequence(seed)
-    bits = int(np.float64(_real("speed", speed, nonneg=True)).view(np.uint64))
+    bits = int(np.float64(check_real("speed", speed, non_negative=True)).view(np.uint64))
     return np.random.SeedSequence([*np.atleast_1d(s.entropy).tolist(), bits & 0xFFFFFFFF, bits >> 32])
 
 
@@ -643,9 +634,9 @@ def simulate(system: System, duration: float | None = None, fs: float | None = N
     if not isinstance(system, System):
         raise ValueError(f"system={system!r} is not allowed; need a rotorlib.System from assemble()")
     p = system.params
-    duration = _real("duration", p.duration if duration is None else duration, positive=True)
-    fs = _real("fs", p.fs if fs is None else fs, positive=True)
-    W = _real("noise_intensity", p.noise_intensity if noise_intensity is None else noise_intensity, nonneg=True)
+    duration = check_real("duration", p.duration if duration is None else duration, positive=True)
+    fs = check_real("fs", p.fs if fs is None else fs, positive=True)
+    W = check_real("noise_intensity", p.noise_intensity if noise_intensity is None else noise_intensity, non_negative=True)
     _choice("initial", initial, INITIAL_STATES)
     _choice("noise_model", noise_model, NOISE_MODELS)
     _choice("method", method, METHODS)

@@ -23,10 +23,11 @@ the tests), and white noise of variance s^2 sampled at fs reads 2 s^2 / fs.
 from __future__ import annotations
 
 import functools
-import math
 
 import numpy as np
 import scipy.signal
+
+from .parameters import is_finite_real
 
 __all__ = ["amplitude_spectrum", "welch_psd", "peak_amplitudes", "HANN_WORST_SCALLOP"]
 
@@ -35,8 +36,7 @@ HANN_WORST_SCALLOP = 0.848826363156775
 
 
 def _check_fs(fs) -> float:
-    ok = isinstance(fs, (int, float, np.integer, np.floating)) and not isinstance(fs, bool)
-    if not ok or not math.isfinite(fs) or fs <= 0:
+    if not is_finite_real(fs) or fs <= 0:
         raise ValueError(f"fs={fs!r} is not allowed; need a finite sample rate > 0 [Hz]")
     return float(fs)
 
@@ -181,7 +181,7 @@ def peak_amplitudes(freqs, amp, targets, tol: float | None = None) -> np.ndarray
         raise ValueError(f"freqs {freqs.shape} and amp {amp.shape} do not match; need amp[..., len(freqs)]")
     df = freqs[1] - freqs[0]
     tol = 1.5 * df if tol is None else tol
-    if isinstance(tol, bool) or not isinstance(tol, (int, float, np.integer, np.floating)) or not (math.isfinite(tol) and tol >= 0):
+    if not is_finite_real(tol) or not tol >= 0:
         raise ValueError(f"tol={tol!r} is not allowed; need a finite half-width >= 0 [Hz]")
     scalar = np.ndim(targets) == 0
     tg = np.atleast_1d(np.asarray(targets, float))
