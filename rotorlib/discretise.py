@@ -30,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 import scipy.linalg
 
-__all__ = ["Discrete", "discretise_stack", "state_space_stack", "van_loan_stack"]
+__all__ = ["Discrete", "discretise_stack", "van_loan_stack"]
 
 
 class Discrete(NamedTuple):
@@ -45,25 +45,6 @@ class Discrete(NamedTuple):
     Gamma_n: np.ndarray
     Gamma_u: np.ndarray
     dt: float
-
-
-def state_space_stack(M, P, Q, S, H) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A, B, E of Eq 2.18-2.19 for a stack of systems (one batched solve with M).
-
-    The batched counterpart of :func:`rotorlib.statespace.state_space` (the tests check that the
-    two agree): A = [[0, I], [-M^-1 Q, -M^-1 P]], B = [[0], [M^-1 S]], E = [[0], [M^-1 H]].
-    """
-    M = np.asarray(M, float)
-    C, n, _ = M.shape
-    p = np.asarray(S).shape[2]
-    sol = np.linalg.solve(M, np.concatenate([Q, P, S, H], axis=2))
-    A = np.zeros((C, 2 * n, 2 * n))
-    A[:, :n, n:] = np.eye(n)
-    A[:, n:, :n] = -sol[:, :, :n]
-    A[:, n:, n:] = -sol[:, :, n : 2 * n]
-    B = np.concatenate([np.zeros((C, n, p)), sol[:, :, 2 * n : 2 * n + p]], axis=1)
-    E = np.concatenate([np.zeros((C, n, sol.shape[2] - 2 * n - p)), sol[:, :, 2 * n + p :]], axis=1)
-    return A, B, E
 
 
 def discretise_stack(A: np.ndarray, B: np.ndarray, E: np.ndarray, Omega: np.ndarray, dt: float) -> Discrete:

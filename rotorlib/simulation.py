@@ -77,10 +77,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from .discretise import discretise_stack, state_space_stack, van_loan_stack
+from .discretise import discretise_stack, van_loan_stack
 from .matrices import System
 from .parameters import check_real
 from .response import noise_covariance, unbalance_amplitudes_stack
+from .statespace import state_space_stack
 
 __all__ = ["Simulation", "simulate", "run_batch", "case_seed", "check_fs", "NOISE_MODELS", "INITIAL_STATES", "METHODS"]
 

@@ -9,7 +9,7 @@ import scipy.linalg
 
 from .matrices import System
 
-__all__ = ["StateSpace", "state_space"]
+__all__ = ["StateSpace", "state_space", "state_space_stack"]
 
 
 class StateSpace(NamedTuple):
@@ -45,3 +45,22 @@ def state_space(system: System) -> StateSpace:
     B = np.vstack([np.zeros_like(MiS), MiS])
     E = np.vstack([np.zeros_like(MiH), MiH])
     return StateSpace(A=A, B=B, E=E)
+
+
+def state_space_stack(M, P, Q, S, H) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A, B, E of Eq 2.18-2.19 for a stack of systems (one batched solve with M).
+
+    The batched counterpart of :func:`state_space`, for many systems of one size at once (the
+    tests check that the two agree): A = [[0, I], [-M^-1 Q, -M^-1 P]], B = [[0], [M^-1 S]], E = [[0], [M^-1 H]].
+    """
+    M = np.asarray(M, float)
+    C, n, _ = M.shape
+    p = np.asarray(S).shape[2]
+    sol = np.linalg.solve(M, np.concatenate([Q, P, S, H], axis=2))
+    A = np.zeros((C, 2 * n, 2 * n))
+    A[:, :n, n:] = np.eye(n)
+    A[:, n:, :n] = -sol[:, :, :n]
+    A[:, n:, n:] = -sol[:, :, n : 2 * n]
+    B = np.concatenate([np.zeros((C, n, p)), sol[:, :, 2 * n : 2 * n + p]], axis=1)
+    E = np.concatenate([np.zeros((C, n, sol.shape[2] - 2 * n - p)), sol[:, :, 2 * n + p :]], axis=1)
+    return A, B, E

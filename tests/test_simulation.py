@@ -7,7 +7,7 @@ import pytest
 import scipy.signal
 
 import rotorlib
-from rotorlib.discretise import state_space_stack
+from rotorlib.statespace import state_space_stack
 from rotorlib.matrices import System
 from rotorlib.modal import modes
 from rotorlib.response import frequency_response, noise_covariance
