@@ -37,6 +37,7 @@ import scipy.sparse.csgraph
 import scipy.sparse.linalg
 
 from .matrices import MODELS, System, assemble
+from .modal import is_real_pole, modal_quantities, normalise_shapes
 from .parameters import Parameters
 
 __all__ = [
@@ -178,8 +179,7 @@ def mac(u: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 def _select(lam: np.ndarray, vec: np.ndarray, n_modes: int | None, include_real: bool) -> tuple[np.ndarray, np.ndarray]:
     """Keep one of each conjugate pair (Im > 0) (and real poles if asked), sorted by |Im|, |lambda|."""
-    scale = np.maximum(np.abs(lam), 1e-300)
-    is_real = np.abs(lam.imag) <= 1e-9 * scale
+    is_real = is_real_pole(lam)
     keep = (lam.imag > 0) & ~is_real
     if include_real:
         keep |= is_real
@@ -210,11 +210,6 @@ def _whirl(shapes_free: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.n
     return frac, label
 
 
-def _normalise(shapes: np.ndarray) -> np.ndarray:
-    big = shapes[np.argmax(np.abs(shapes), axis=0), np.arange(shapes.shape[1])]
-    return shapes / np.where(big == 0, 1.0, big)
-
-
 class ModalResult(NamedTuple):
     """Modes of a rotor at one speed, sorted by damped natural frequency.
 
@@ -236,18 +231,6 @@ class ModalResult(NamedTuple):
     forward_fraction: np.ndarray
     shapes: np.ndarray
     dofs: tuple[str, ...]
-
-
-def _modal_quantities(lam: np.ndarray) -> dict[str, np.ndarray]:
-    wn = np.abs(lam)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        logdec = np.where(np.abs(lam.imag) > 0, -2 * np.pi * lam.real / np.where(lam.imag == 0, 1, np.abs(lam.imag)), np.inf)
-    return dict(
-        natural_hz=wn / (2 * np.pi),
-        damped_hz=np.abs(lam.imag) / (2 * np.pi),
-        damping_ratio=-lam.real / np.where(wn == 0, 1.0, wn),
-        log_decrement=logdec,
-    )
 
 
 def _method(m: _Model, n_modes: int | None) -> str:
@@ -305,12 +288,11 @@ def modal_analysis(
     speed = _check_speed(speed)
     m = _model(source, params, model)
     lam, vec = _eig_at(m, speed, n_modes, include_real)
-    shapes = _normalise(m.T @ vec)
+    shapes = normalise_shapes(m.T @ vec)
     frac, label = _whirl(shapes, m.pairs)
-    real = np.abs(lam.imag) <= 1e-9 * np.maximum(np.abs(lam), 1e-300)
-    label = np.where(real, "real", label)
+    label = np.where(is_real_pole(lam), "real", label)
     order = np.lexsort((np.abs(lam), np.abs(lam.imag)))
-    q = _modal_quantities(lam[order])
+    q = modal_quantities(lam[order])
     return ModalResult(speed=speed, eigenvalues=lam[order], whirl=label[order], forward_fraction=frac[order],
                        shapes=shapes[:, order], dofs=m.free_dofs, **q)
 
@@ -408,8 +390,7 @@ def campbell(
             lams.append(lam[order])
             vecs.append(vec[:, order])
     L, V = _track(lams, vecs)
-    tol = 1e-9 * np.maximum(np.abs(L), 1e-300)
-    im = np.where(np.abs(L.imag) <= tol, 0.0, L.imag)
+    im = np.where(is_real_pole(L), 0.0, L.imag)
     # report the branches on the upper half plane that oscillate somewhere
     keep = np.all(im >= 0, axis=0) & np.any(im > 0, axis=0)
     L, V = L[:, keep], V[:, :, keep]
@@ -418,13 +399,13 @@ def campbell(
         order = order[:n_modes]
     L, V = L[:, order], V[:, :, order]
     shapes = np.einsum("fk,skj->sfj", m.T, V)
-    shapes = np.stack([_normalise(x) for x in shapes])
+    shapes = np.stack([normalise_shapes(x) for x in shapes])
     frac = np.empty(L.shape)
     label = np.empty(L.shape, dtype=object)
     for s in range(speeds.size):
         frac[s], label[s] = _whirl(shapes[s], m.pairs)
-    label = np.where(np.abs(L.imag) <= 1e-9 * np.maximum(np.abs(L), 1e-300), "real", label)
-    q = _modal_quantities(L)
+    label = np.where(is_real_pole(L), "real", label)
+    q = modal_quantities(L)
     return CampbellResult(speeds=speeds, eigenvalues=L, whirl=label, forward_fraction=frac, shapes=shapes,
                           dofs=m.free_dofs, method=method, **q)
 
@@ -491,7 +472,7 @@ def critical_speeds(
                 a, b = res.speeds[s], res.speeds[s + 1]
                 x = scipy.optimize.brentq(f, a, b, xtol=xtol * max(b, 1.0), rtol=4 * np.finfo(float).eps)
                 lam, vec = _follow(m, x, ref_lam, ref_shape, n_modes)
-                _, label = _whirl(_normalise(m.T @ vec[:, None]), m.pairs)
+                _, label = _whirl(normalise_shapes(m.T @ vec[:, None]), m.pairs)
                 out.append(CriticalSpeed(order=float(o), mode=j, speed=x, speed_hz=x / (2 * np.pi),
                                          frequency_hz=abs(lam.imag) / (2 * np.pi), whirl=str(label[0])))
     return sorted(out, key=lambda c: c.speed)
@@ -548,7 +529,7 @@ def stability_threshold(
     a, b = res.speeds[s], res.speeds[s + 1]
     x = scipy.optimize.brentq(f, a, b, xtol=xtol * max(b, 1.0), rtol=4 * np.finfo(float).eps)
     lam, vec = _follow(m, x, ref_lam, ref_shape, n_modes)
-    _, label = _whirl(_normalise(m.T @ vec[:, None]), m.pairs)
+    _, label = _whirl(normalise_shapes(m.T @ vec[:, None]), m.pairs)
     direction = "destabilising" if re[s + 1, j] > 0 else "stabilising"
     return StabilityThreshold(speed=x, speed_hz=x / (2 * np.pi), mode=j, frequency_hz=abs(lam.imag) / (2 * np.pi),
                               whirl=str(label[0]), direction=direction)
