@@ -79,32 +79,31 @@ def savefig(fig: "matplotlib.figure.Figure", stem: str | os.PathLike[str],
     with matplotlib.rc_context({"svg.hashsalt": STYLE["svg.hashsalt"]}):
         for fmt in formats:
             target = stem.with_name(f"{stem.name}.{fmt}")
-            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-            try:
-                with os.fdopen(fd, "wb") as fh:
-                    fig.savefig(fh, format=fmt, metadata=_METADATA[fmt])
-                os.chmod(tmp, 0o644)
-                os.replace(tmp, target)
-            except BaseException:
-                Path(tmp).unlink(missing_ok=True)
-                raise
+            _atomic_write(target, "wb", lambda fh, fmt=fmt: fig.savefig(fh, format=fmt, metadata=_METADATA[fmt]))
             written.append(target)
     return written
+
+
+def _atomic_write(target: Path, mode: str, write) -> None:
+    """``write(file)`` into a temporary file beside ``target``, then ``os.replace`` it: an
+    interrupted or failed write leaves the old file (or none), never half of one."""
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        kwargs = {} if "b" in mode else {"encoding": "utf-8", "newline": "\n"}
+        with os.fdopen(fd, mode, **kwargs) as fh:
+            write(fh)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
 
 
 def save_text(text: str, path: str | os.PathLike[str]) -> Path:
     """Write ``text`` to ``path`` (resolved with :func:`repo_path`) atomically, UTF-8, LF endings."""
     target = repo_path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    _atomic_write(target, "w", lambda fh: fh.write(text))
     return target
 
 
