@@ -50,10 +50,40 @@ def _discrete(params, speed_hz, dofs, fs, model="paper"):
     return Phi, Gu, X, rows, theta
 
 
+def _continuous_noise_covariance(params, speed_hz, fs, model="paper"):
+    """Covariance of the state increment over one sample of ideal white noise of intensity W (Van Loan)."""
+    s = rotorlib.assemble(params, 2 * np.pi * speed_hz, model=model)
+    n = s.n
+    Minv = np.linalg.inv(s.M)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ s.Q, -Minv @ s.P]])
+    b = np.concatenate([np.zeros(n), (Minv @ s.S)[:, 0]])
+    m = 2 * n
+    blk = np.zeros((2 * m, 2 * m))
+    blk[:m, :m] = -A
+    blk[:m, m:] = params.noise_intensity * np.outer(b, b)
+    blk[m:, m:] = A.T
+    F = scipy.linalg.expm(blk / fs)
+    Qd = F[m:, m:].T @ F[:m, m:]
+    return 0.5 * (Qd + Qd.T)
+
+
 def independent_records(
-    params, n_machines, seed, speeds=SPEEDS, dofs=DOFS, fs=FS, duration=DURATION, measurement_noise=0.0, model="paper"
+    params,
+    n_machines,
+    seed,
+    speeds=SPEEDS,
+    dofs=DOFS,
+    fs=FS,
+    duration=DURATION,
+    measurement_noise=0.0,
+    model="paper",
+    noise="zoh",
 ):
-    """Records (n_machines, n_speeds, N, p) of the exact discrete model, stationary from the first sample."""
+    """Records (n_machines, n_speeds, N, p) of the exact discrete model, stationary from the first sample.
+
+    ``noise="zoh"``: the force held over each sample at variance W fs (Simulink's band-limited white
+    noise); ``"continuous"``: ideal white noise of intensity W, whose exact increment is Gaussian with
+    Van Loan's covariance."""
     rng = np.random.default_rng(seed)
     Nn = int(round(duration * fs))
     a = params.noise_intensity * fs  # variance of the held force samples
@@ -61,16 +91,21 @@ def independent_records(
     k = np.arange(Nn)
     for j, f in enumerate(speeds):
         Phi, Gu, X, rows, theta = _discrete(params, f, dofs, fs, model)
-        P = scipy.linalg.solve_discrete_lyapunov(Phi, a * np.outer(Gu, Gu))
+        Qn = a * np.outer(Gu, Gu) if noise == "zoh" else _continuous_noise_covariance(params, f, fs, model)
+        P = scipy.linalg.solve_discrete_lyapunov(Phi, Qn)
         w, U = np.linalg.eigh(0.5 * (P + P.T))
         root = U * np.sqrt(np.clip(w, 0, None))
         x = rng.standard_normal((n_machines, Phi.shape[0])) @ root.T
-        u = rng.standard_normal((Nn, n_machines)) * math.sqrt(a)
+        if noise == "zoh":  # one held force sample per step
+            e = rng.standard_normal((Nn, n_machines))[:, :, None] * (math.sqrt(a) * Gu)[None, None, :]
+        else:
+            wq, Uq = np.linalg.eigh(Qn)
+            e = rng.standard_normal((Nn, n_machines, Phi.shape[0])) @ (Uq * np.sqrt(np.clip(wq, 0, None))).T
         y = np.empty((Nn, n_machines, len(rows)))
         PhiT = Phi.T
         for t in range(Nn):
             y[t] = x[:, rows]
-            x = x @ PhiT + u[t][:, None] * Gu[None, :]
+            x = x @ PhiT + e[t]
         harm = np.real(X[rows][None, :] * np.exp(1j * np.mod(k * theta, 2 * np.pi))[:, None])  # (N, p)
         out[:, j] = np.swapaxes(y, 0, 1) + harm[None]
         if measurement_noise:
@@ -160,26 +195,93 @@ def test_top_level_diagnose_matches_the_diagnoser(dg):
     assert a.candidates["unbalance"].estimate == pytest.approx(b.candidates["unbalance"].estimate, rel=1e-9)
 
 
+# --------------------------------------------------------------------------- the exact bin covariance
+def test_window_covariances_match_the_records_in_every_direction():
+    """window_covariances against the empirical covariance of Hann bins of 3000 independent records
+    (noise only), whitened by the model: every trusted direction, the weak ones that carry the 1x
+    lines' information without probe noise included, has variance 1 to sampling error.  The rank-one
+    model a g g^H at the bin centre (what the continuous spectral density gives) is 10^3 - 10^6 off
+    there: the test fails without the exact finite-record covariance."""
+    from rotorlib.diagnosis import MODEL_RANGE, _hann, _layout, _noise_systems, window_covariances
+
+    fs, dur, speed = 250.0, 2.0, 60.0
+    p = rotorlib.Parameters(e=0.0)
+    n = 3000
+    rec = independent_records(p, n, 17, speeds=(speed,), fs=fs, duration=dur)[:, 0]
+    Nn = rec.shape[1]
+    w = _hann(Nn)
+    X = np.fft.rfft(rec * w[None, :, None], axis=1) / math.sqrt(np.sum(w**2))
+    lay = _layout((speed,), fs, Nn, DOFS)
+    bins = np.array([[60, 140, 200]])  # 30 Hz, 70 Hz (near a mode), 100 Hz
+    Phi, Q, rows, _ = _noise_systems([p], "paper", lay, "zoh")
+    M = p.noise_intensity * fs * window_covariances(Phi, Q, rows, bins, Nn)[0]
+    for i, j in enumerate(bins[0]):
+        emp = X[:, j].T @ np.conj(X[:, j]) / n
+        lam, V = np.linalg.eigh(M[i])
+        keep = lam >= MODEL_RANGE * lam[-1]
+        assert keep.sum() >= 2  # at least one weak direction is checked
+        Wm = V[:, keep] / np.sqrt(lam[keep])
+        white = np.conj(Wm.T) @ emp @ Wm
+        assert np.abs(white - np.eye(keep.sum())).max() < 0.12, (j, np.round(np.real(np.diag(white)), 3))
+        # the rank-one model at the bin centre misses the weak directions by orders of magnitude
+        g = V[:, -1] * math.sqrt(lam[-1])
+        weak = np.real(np.conj(V[:, keep][:, 0]) @ (np.outer(g, np.conj(g))) @ V[:, keep][:, 0])
+        assert weak < 1e-3 * lam[keep][0]
+
+
 # --------------------------------------------------------------------------- detection
-# --------------------------------------------------------------------------- detection
+def _false_alarm_rate(dgx, recs):
+    out = [dgx.diagnose(r, intervals="best") for r in recs]
+    k = sum(d.detected for d in out)
+    W = np.mean([d.noise_intensity for d in out])
+    return k, scipy.stats.binomtest(k, len(out)).proportion_ci(0.95), W
+
+
 @pytest.mark.slow
-def test_false_alarm_rate_on_1000_healthy_machines_is_calibrated():
-    """The GLRT threshold from false_alarm: the rate on 1000 healthy machines with probe noise (0.1 um rms, as
-    real proximity probes have) has a binomial 95 % interval covering the nominal rate, and the noise intensity
-    is estimated without bias.  Short records (two speeds x 2 s at 250 Hz) keep this near a minute; the
-    campaign measures the full setting.  Without probe noise the rate is not yet calibrated (the module
-    docstring's known limitations)."""
+def test_false_alarm_rate_on_1000_healthy_machines_without_probe_noise_is_calibrated():
+    """The GLRT threshold from false_alarm: on 1000 healthy machines with no probe noise (the hard case:
+    the 1x lines are then known far better in the weak noise directions than in the main one) the rate
+    has a binomial 95 % interval covering the nominal 5 %, and the noise intensity is estimated without
+    bias.  Two speeds x 2 s at 250 Hz keep this near a minute; notebook 05 measures the full setting."""
     speeds, fs, dur = (20.0, 60.0), 250.0, 2.0
     small = Diagnoser(rotorlib.Parameters(), "paper", DOFS, speeds, fs, int(fs * dur), false_alarm=0.05)
-    recs = independent_records(
-        rotorlib.Parameters(), 1000, 2024, speeds=speeds, fs=fs, duration=dur, measurement_noise=1e-14
-    )
-    out = [small.diagnose(r, intervals="best") for r in recs]
-    k = sum(d.detected for d in out)
-    ci = scipy.stats.binomtest(k, 1000).proportion_ci(0.95)
+    recs = independent_records(rotorlib.Parameters(), 1000, 2024, speeds=speeds, fs=fs, duration=dur)
+    k, ci, W = _false_alarm_rate(small, recs)
     assert ci.low <= 0.05 <= ci.high, (k, ci)
-    W = np.mean([d.noise_intensity for d in out])
     assert W == pytest.approx(rotorlib.Parameters().noise_intensity, rel=0.03)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("measurement_noise", [1e-16, 1e-14])
+def test_false_alarm_rate_with_probe_noise_is_calibrated(measurement_noise):
+    """With probe noise of unknown level (0.01 and 0.1 um rms), estimated from the records: 400 healthy
+    machines at three speeds, nominal 5 %."""
+    speeds, fs, dur = (20.0, 60.0, 100.0), 500.0, 2.0
+    small = Diagnoser(rotorlib.Parameters(), "paper", DOFS, speeds, fs, int(fs * dur), false_alarm=0.05)
+    recs = independent_records(
+        rotorlib.Parameters(), 400, 7, speeds=speeds, fs=fs, duration=dur, measurement_noise=measurement_noise
+    )
+    k, ci, W = _false_alarm_rate(small, recs)
+    assert ci.low <= 0.05 <= ci.high, (k, ci)
+    assert W == pytest.approx(rotorlib.Parameters().noise_intensity, rel=0.03)
+
+
+@pytest.mark.slow
+def test_continuous_white_noise_is_diagnosed_with_its_noise_model():
+    """noise_model="continuous": records driven by ideal white noise (the test simulator's Van Loan
+    increments) give a calibrated rate on 400 healthy machines and a clear fault isolated and sized."""
+    speeds, fs, dur = (20.0, 60.0), 250.0, 2.0
+    cont = Diagnoser(
+        rotorlib.Parameters(), "paper", DOFS, speeds, fs, int(fs * dur), false_alarm=0.05, noise_model="continuous"
+    )
+    recs = independent_records(rotorlib.Parameters(), 400, 31, speeds=speeds, fs=fs, duration=dur, noise="continuous")
+    k, ci, W = _false_alarm_rate(cont, recs)
+    assert ci.low <= 0.05 <= ci.high, (k, ci)
+    assert W == pytest.approx(rotorlib.Parameters().noise_intensity, rel=0.05)
+    p = rotorlib.apply_fault(rotorlib.Parameters(), "k2", 0.5)
+    rec = independent_records(p, 1, 32, speeds=speeds, fs=fs, duration=dur, noise="continuous")[0]
+    d = cont.diagnose(rec)
+    assert d.fault == "k2" and d.interval[0] - 0.01 <= 0.5 <= d.interval[1] + 0.01, d.evidence
 
 
 # --------------------------------------------------------------------------- identifiability
@@ -211,27 +313,38 @@ def test_cramer_rao_bound_matches_the_spread_of_the_estimates(dg):
     assert 0.7 < est.std(ddof=1) / crb < 1.4, (est.std(ddof=1), crb)
 
 
-def test_fisher_information_is_the_curvature_of_the_expected_log_likelihood():
-    """Expected statistics (C_b = n_b Sigma_b, 1x bins at their means) make the profile log-likelihood's
-    curvature at the truth the efficient information: two routes (Woodbury likelihood vs dense traces).
-    Without unbalance (e = 0) all the information is in the noise cross-spectra (with it the 1x lines carry
-    > 95 % and the spectral part would go unchecked)."""
-    from rotorlib.diagnosis import _dense, _Stats
+def test_fisher_information_is_the_curvature_of_the_expected_log_likelihood(dg):
+    """Two routes to the information of l_1x in s: the curvature of the expected log-likelihood
+    E l(s) = -sum_k [log det S(s) + tr(S(s)^-1 S0) + dm^H S(s)^-1 dm] built from the Diagnoser's
+    interpolated model (second differences in s), against fisher_information's trace formula on exact
+    finite-difference derivatives; with probe noise and without."""
+    from rotorlib.diagnosis import _basis
 
-    mn, s0, p = 1e-15, 0.4, rotorlib.Parameters(e=0.0)
-    dgx = Diagnoser(p, "paper", DOFS, SPEEDS, FS, N, false_alarm=0.01)
     f = rotorlib.FAULTS.index("k2")
-    g, dl, g1, dl1, m = (X[0] for X in dgx._interp([f], [s0]))
-    a = p.noise_intensity * FS
-    C = dgx._n[:, None, None] * (a * _dense(g, dl) + mn * np.eye(4))
-    st = _Stats(C=C, y1=m, floor=np.full(4, 1e-30))
-    h = 1e-3
-    lv = dgx._eval(st, [f] * 3, [s0 - h, s0, s0 + h], np.full(3, a), np.full((3, 4), mn))[0]
-    curvature = -(lv[0] - 2 * lv[1] + lv[2]) / h**2
-    I = fisher_information(
-        "k2", s0, params=p, dofs=DOFS, speeds_hz=SPEEDS, duration=DURATION, fs=FS, measurement_noise=mn
-    )
-    assert curvature == pytest.approx(I[f, f], rel=0.05)  # l = l(s0) - I (s - s0)^2 / 2 + ...
+    s0, h = 0.4, 2e-3
+    a = rotorlib.Parameters().noise_intensity * FS
+    for mn in (1e-15, 0.0):
+        D = np.full(4, mn)
+        M1, m = dg._model_1x([f] * 3, [s0 - h, s0, s0 + h])
+        S = a * M1 + np.diag(D)[None, None]
+        B, pad = _basis(S[1], dg.model_range)
+        P = [np.conj(np.swapaxes(B, -1, -2)) @ Sk @ B + np.eye(4) * pad[:, None, :] for Sk in S]
+        mp = np.einsum("kpr,hkp->hkr", np.conj(B), m)
+        El = []
+        for i in range(3):
+            Si = np.linalg.inv(P[i])
+            dmu = mp[1] - mp[i]
+            El.append(
+                -np.sum(
+                    np.linalg.slogdet(P[i])[1]
+                    + np.real(np.einsum("kij,kji->k", Si, P[1]))
+                    + np.real(np.einsum("kp,kpq,kq->k", np.conj(dmu), Si, dmu))
+                )
+            )
+        curvature = -(El[0] - 2 * El[1] + El[2]) / h**2
+        I = fisher_information("k2", s0, dofs=DOFS, speeds_hz=SPEEDS, duration=DURATION, fs=FS, measurement_noise=mn)
+        # fisher_information projects the nuisance out (a few per cent here); the curvature holds it fixed
+        assert I[f, f] == pytest.approx(curvature, rel=0.05), mn
 
 
 def test_k1_is_unobservable_at_the_disk_in_the_pt_br_reading():
