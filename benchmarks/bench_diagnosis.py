@@ -101,7 +101,7 @@ def run(quick: bool = False, machines: int = 10000, use_dask: bool = False) -> d
     dg = Diagnoser(params, "paper", dofs, speeds_hz, spec.fs, spec.n_samples, false_alarm=0.01)
     build = time.perf_counter() - t0
     n_one = 10 if quick else 40
-    ms = campaign.draw_machines(n_one, seed=2026, faults=rotorlib.FAULTS, severity_range=(0.1, 0.9))
+    ms = campaign.draw_machines(n_one, seed=2026, faults=campaign.LABELS, severity_range=(0.1, 0.9))
     chunk = campaign.CampaignChunk(params, "paper", "paper", dofs, (dofs,), speeds_hz, spec, 0.0, 0.01, ms)
     records = campaign.simulate_chunk(chunk)
     dg.diagnose(records[0])  # warm
@@ -112,15 +112,29 @@ def run(quick: bool = False, machines: int = 10000, use_dask: bool = False) -> d
         times.append(time.perf_counter() - t0)
         ours.append(d)
     one = float(np.median(times))
+    best_times = []
+    for r in records:
+        t0 = time.perf_counter()
+        dg.diagnose(r, intervals="best")
+        best_times.append(time.perf_counter() - t0)
+    healthy = [t for t, m in zip(times, ms) if m.fault == "none"]
     print(f"\ndiagnose one machine (10 speeds x 10 s at 1 kHz x 4 probes), one core, median of {n_one}:")
-    print(f"  {1e3 * one:.1f} ms per machine (target <= 20 ms); the Diagnoser is built once in {build:.1f} s")
+    print(
+        f"  {1e3 * one:.1f} ms per machine with every candidate's interval (target <= 20 ms); "
+        f"{1e3 * float(np.median(best_times)):.1f} ms with intervals='best'"
+        + (f"; healthy machines {1e3 * float(np.median(healthy)):.1f} ms" if healthy else "")
+    )
+    print(f"  the Diagnoser is built once in {build:.1f} s")
     out["diagnose_ms"] = 1e3 * one
+    out["diagnose_best_ms"] = 1e3 * float(np.median(best_times))
     out["diagnoser_build_s"] = build
 
     # ---- the obvious alternative on the same machines
     n_alt = 1 if quick else 3
     alt_times, alt_err, our_err, alt_right, our_right, sims = [], [], [], 0, 0, 0
-    for j in range(n_alt):
+    faulty = [j for j, m in enumerate(ms) if m.fault != "none"][:n_alt]
+    n_alt = len(faulty)
+    for j in faulty:
         t0 = time.perf_counter()
         fault, sev, est, calls = _least_squares_diagnosis(records[j], params, speeds_hz, dofs, spec)
         alt_times.append(time.perf_counter() - t0)

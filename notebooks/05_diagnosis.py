@@ -104,18 +104,22 @@ warnings.filterwarnings("ignore", "(divide by zero|invalid value) encountered", 
 # %% [markdown]
 # ## The method in words
 #
-# Each record is one steady run at a speed condition, t = 0 at the keyphasor. Its spectrum splits
-# into two parts that the model predicts exactly: the **1x line**, the unbalance response
-# (`rotorlib.unbalance_response`), and the **broadband response to the noise force** of Eq 2.9,
-# whose cross-spectral matrix between the probes is rank one -- one scalar force drives every probe,
-# so the probes' noise is coherent -- plus each probe's own measurement noise. A fault changes both:
-# k and c move the modes (the noise spectra) and the 1x line, the unbalance scales the 1x line.
-# `rotorlib.diagnose` writes the Whittle likelihood of the records under the healthy machine and
-# under each single fault at severity s (noise intensity and measurement noise unknown, estimated
-# under each hypothesis), and
+# Each record is one steady run at a speed condition, t = 0 at the keyphasor. Its Hann-windowed
+# spectrum holds two things the model predicts exactly: the **1x line**, the unbalance response
+# (`rotorlib.unbalance_response`), and the **response to the noise force** of Eq 2.9 plus each
+# probe's own measurement noise. One scalar force drives every probe, so the probes' noise is
+# coherent: at each frequency it lies almost entirely in one direction of the probe space, and the
+# other directions hold only what the finite, windowed record adds -- orders of magnitude less.
+# `rotorlib.diagnose` computes the covariance of every bin it uses *exactly* for the finite record
+# (`rotorlib.diagnosis.window_covariances`: the lag sum of the sampled system's autocovariance
+# against the window's), keeps the directions the model is trusted in (down to 1e-6 of the
+# strongest: `MODEL_RANGE`), and
 #
+# * estimates the noise intensity and the probes' noise from the bins beside each 1x line, under
+#   each hypothesis (the faulted machine's own noise covariance, not the healthy one's);
 # * **detects** with the generalised likelihood-ratio statistic T = max over faults of
-#   2 (l_f(ŝ_f) − l_0), its threshold set from `false_alarm` by its asymptotic null distribution;
+#   2 (l_f(ŝ_f) − l_0) of the 1x lines' complex Gaussian likelihood, its threshold set from
+#   `false_alarm` by the asymptotic null distribution (the maximum of correlated one-sided normals);
 # * **isolates** the fault with the largest statistic, or answers "unknown" when even the best single
 #   fault leaves residuals on the 1x lines that a goodness-of-fit test rejects;
 # * **sizes** the fault by ŝ and its 95 % profile-likelihood interval.
@@ -227,11 +231,10 @@ with plots.style():
 # ## The severity error against the Cramér–Rao bound
 #
 # Per fault and severity bin, with every probe: the root-mean-square error of ŝ of the true fault's
-# hypothesis, the CRB standard deviation at the bin's machines, the efficiency CRB² / MSE (1 for an
-# efficient estimator; above 1 only by chance or bias near the boundary s = 0) and how often the
-# 95 % interval covers the true severity. On the full campaign (1000 machines) the efficiency came
-# out at 2.5–21 in every bin and every interval covered: the bound that `cramer_rao` returns, and
-# the intervals built on the same curvature, are conservative at this version of the diagnosis.
+# hypothesis, the CRB standard deviation at the bin's machines (`rotorlib.diagnosis.cramer_rao`,
+# the information of the same 1x likelihood), the efficiency CRB² / MSE (1 for an efficient
+# estimator; above 1 only by chance, or by the boundary s = 0 for the smallest severities) and how
+# often the 95 % interval covers the true severity (nominally 95 %).
 
 # %%
 full = set_names[-1]

@@ -448,60 +448,73 @@ def _loglik_1x(M1, m, y1, a, D, B, pad):
     """l_1x (H,) and the residual chi-square 2 sum e^H Sigma^-1 e (H,), in the trusted directions.
 
     M1 (H, K, p, p), m (H, K, p), y1 (K, p), a (H,), D (H, p); B (K, p, p) and pad (K, p) of
-    :func:`_basis` (shared by every hypothesis: they see the same projected data).
+    :func:`_basis` (shared by every hypothesis: they see the same projected data).  Each hypothesis'
+    projected covariance gets a nugget of ``_NUGGET`` times its trace in the trusted directions.
     """
-    Sig = _sandwich(B[None], a[:, None, None, None] * M1 + _diag(D)[:, None]) + _diag(pad)[None]
-    tr = np.real(np.einsum("hkii->hk", Sig)) - np.sum(pad, axis=-1)[None]
-    Sig = Sig + (_NUGGET * tr)[..., None, None] * _diag(1.0 - pad)[None]
-    e = np.einsum("kpr,hkp->hkr", np.conj(B), y1[None] - m)
-    sol = np.linalg.solve(Sig, e[..., None])[..., 0]
+    p = y1.shape[-1]
+    ii = np.arange(p)
+    S = a[:, None, None, None] * M1
+    S[..., ii, ii] += D[:, None, :]
+    Bh = np.conj(np.swapaxes(B, -1, -2))
+    S = Bh[None] @ S @ B[None]
+    keep = 1.0 - pad
+    tr = np.real(np.einsum("hkii->hk", S))
+    S[..., ii, ii] += pad[None] + (_NUGGET * tr)[..., None] * keep[None]
+    e = (Bh[None] @ (y1[None] - m)[..., None])[..., 0]
+    sol = np.linalg.solve(S, e[..., None])[..., 0]
     quad = np.real(np.sum(np.conj(e) * sol, axis=-1))
-    _, logdet = np.linalg.slogdet(Sig)
+    _, logdet = np.linalg.slogdet(S)
     return -np.sum(logdet + quad, axis=1), 2.0 * np.sum(quad, axis=1)
 
 
-def _fit_nuisance(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-3):
-    """(a, D) of the local bins: :func:`_fit_once` from three starts of D (``D0``, the floor, their
-    geometric mean) -- the quasi-likelihood is not concave in D (a large D can stand in for the
-    weak directions) -- and the best of the three."""
+def _fit_nuisance(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
+    """(a, D) of the local bins, per hypothesis: the quasi-likelihood of :func:`_fit_once`, maximised
+    by iteratively reweighted non-negative least squares (:func:`_irls`: each step a convex problem,
+    so no local maximum traps it -- Fisher scoring from a poor start does get trapped, a large D
+    standing in for the weak directions), then polished by :func:`_fit_once` from there."""
     H = a0.shape[0]
-    a_ls, D_ls = _irls_start(X, P, w, a0, floor)
-    starts_D = [D0, np.broadcast_to(floor, D0.shape), np.sqrt(np.maximum(D0, floor) * floor), D_ls]
-    starts_a = [a0, a0, a0, a_ls]
-    n_s = len(starts_D)
+    a_ls, D_ls = _irls(X, P, w, a0, D0, floor)
+    # and Fisher scoring from the given start: the better of the two
     a, D, lik = _fit_once(
-        np.concatenate([X] * n_s),
-        np.concatenate([P] * n_s),
-        np.concatenate([w] * n_s),
-        np.concatenate(starts_a),
-        np.concatenate(starts_D),
+        np.concatenate([X, X]),
+        np.concatenate([P, P]),
+        np.concatenate([w, w]),
+        np.concatenate([a_ls, a0]),
+        np.concatenate([D_ls, D0]),
         floor,
         iters,
         tol,
     )
-    best = np.argmax(lik.reshape(n_s, H), axis=0) * H + np.arange(H)
+    best = np.where(lik[:H] >= lik[H:], np.arange(H), np.arange(H) + H)
     return a[best], D[best], lik[best]
 
 
-def _irls_start(X, P, w, a0, floor, iters: int = 4):
-    """A starting (a, D) that no local maximum traps: non-negative least squares of P on X, reweighted
-    by the fitted means (iteratively reweighted least squares, each step convex)."""
+def _irls(X, P, w, a0, D0, floor, iters: int = 12, rtol: float = 1e-6):
+    """Iteratively reweighted least squares of P on X with theta >= 0 (``scipy.optimize.nnls``):
+    the weights are the inverse squared fitted means (the exponential quasi-likelihood's); a starting
+    (a, D) per hypothesis, D at least ``floor``."""
     H, R, n = X.shape
     out = np.empty((H, n))
     for h in range(H):
-        mu = np.full(R, np.mean(P[h]))
+        mu = np.maximum(X[h] @ np.concatenate([a0[h : h + 1], D0[h]]), 1e-300)
+        th_old = None
         for _ in range(iters):
             sw = np.sqrt(w[h]) / np.maximum(mu, 1e-300)
-            sc = np.maximum(np.max(np.abs(X[h] * sw[:, None]), axis=0), 1e-300)
-            th, _ = scipy.optimize.nnls(X[h] * sw[:, None] / sc, P[h] * sw)
+            A = X[h] * sw[:, None]
+            sc = np.maximum(np.max(np.abs(A), axis=0), 1e-300)
+            th, _ = scipy.optimize.nnls(A / sc, P[h] * sw)
             th = th / sc
-            mu = np.maximum(X[h] @ th, 1e-3 * np.mean(P[h]))
+            th[1:] = np.maximum(th[1:], floor)
+            mu = np.maximum(X[h] @ th, 1e-300)
+            if th_old is not None and np.all(np.abs(th - th_old) <= rtol * np.abs(th) + 1e-300):
+                break
+            th_old = th
         out[h] = th
     a = np.where(out[:, 0] > 0, out[:, 0], a0)
     return a, np.maximum(out[:, 1:], floor)
 
 
-def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-3):
+def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
     """(a, D) from the local bins' powers in the trusted eigen-directions of their model, per hypothesis.
 
     In the eigenbasis v of a bin's M_j (eigenvalues lambda), the power P = |v^H y|^2 has mean
@@ -518,42 +531,39 @@ def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-3):
     th = np.maximum(np.concatenate([np.log(a0)[:, None], np.log(np.maximum(D0, floor))], axis=1), lo)
     dg = np.arange(n)
 
-    def lik_of(th):
-        mu = np.einsum("hrk,hk->hr", X, np.exp(th))
-        mu = np.maximum(mu, 1e-300)
-        return -np.sum(w * (np.log(mu) + P / mu), axis=1), mu
+    def lik_of(idx, th):
+        mu = np.maximum((X[idx] @ np.exp(th)[:, :, None])[..., 0], 1e-300)
+        return -np.sum(w[idx] * (np.log(mu) + P[idx] / mu), axis=1), mu
 
-    lik, mu = lik_of(th)
-    active = np.ones(H, bool)
+    lik, mu = lik_of(np.arange(H), th)
+    act = np.arange(H)  # the hypotheses still moving
     for _ in range(iters):
-        ex = np.exp(th)
-        Xs = X * ex[:, None, :]  # d mu / d log theta
-        grad = np.einsum("hr,hrk->hk", w * (P - mu) / mu**2, Xs)
-        fis = np.einsum("hr,hrk,hrl->hkl", w / mu**2, Xs, Xs)
-        pinned = (th <= lo + 1e-9) & (grad < 0)
+        t, m_ = th[act], mu[act]
+        ex = np.exp(t)
+        Xs = X[act] * ex[:, None, :]  # d mu / d log theta
+        wa = w[act]
+        grad = ((wa * (P[act] - m_) / m_**2)[:, None, :] @ Xs)[:, 0]
+        fis = np.swapaxes(Xs * (wa / m_**2)[..., None], 1, 2) @ Xs
+        pinned = (t <= lo + 1e-9) & (grad < 0)
         f = np.where(pinned[:, :, None] | pinned[:, None, :], 0.0, fis)
         f[:, dg, dg] = np.where(pinned, 1.0, f[:, dg, dg] * (1.0 + 1e-10) + 1e-300)
-        gr = np.where(pinned, 0.0, grad)
-        step = np.linalg.solve(f, gr[..., None])[..., 0]
+        step = np.linalg.solve(f, np.where(pinned, 0.0, grad)[..., None])[..., 0]
         step = np.clip(step, -5.0, 5.0)  # per parameter: a floor-pinned D can ask for an absurd step
-        step[~active] = 0.0
-        new = np.maximum(th + step, lo)
-        l_new, mu_new = lik_of(new)
+        new = np.maximum(t + step, lo)
+        l_new, mu_new = lik_of(act, new)
         for _half in range(30):
-            bad = l_new < lik
-            if not np.any(bad):
+            bad = np.flatnonzero(l_new < lik[act])
+            if not bad.size:
                 break
             step[bad] *= 0.5
-            new[bad] = np.maximum(th[bad] + step[bad], lo)
-            l_b, mu_b = lik_of(new)
-            l_new, mu_new = np.where(bad, l_b, l_new), np.where(bad[:, None], mu_b, mu_new)
-        gain = l_new - lik
+            new[bad] = np.maximum(t[bad] + step[bad], lo)
+            l_new[bad], mu_new[bad] = lik_of(act[bad], new[bad])
+        gain = l_new - lik[act]
         ok = gain >= 0
-        th = np.where((active & ok)[:, None], new, th)
-        lik = np.where(active & ok, l_new, lik)
-        mu = np.where((active & ok)[:, None], mu_new, mu)
-        active = active & ok & (gain > tol)
-        if not np.any(active):
+        upd = act[ok]
+        th[upd], lik[upd], mu[upd] = new[ok], l_new[ok], mu_new[ok]
+        act = act[ok & (gain > tol)]
+        if not act.size:
             break
     return np.exp(th[:, 0]), np.exp(th[:, 1:]), lik
 
@@ -818,6 +828,20 @@ class Diagnoser:
         errZ = np.abs(Z[2::2] - (Z[0] + 0.25 * self._dZ)).max(axis=(1, 2, 3)) / np.abs(Z[0]).max()
         errh = np.abs(hv[2::2] - (hv[0] + 0.25 * self._dh)).max(axis=(1, 2)) / max(np.abs(hv[0]).max(), 1e-300)
         self._affine = (errZ < 1e-12) & (errh < 1e-12)
+        Z0i = np.linalg.inv(self._Z0)  # (K, n, n)
+        lam, U = np.linalg.eig(Z0i[None] @ self._dZ)  # (F, K, n), (F, K, n, n)
+        Ui = np.linalg.inv(U)
+        self._lam = lam
+        self._alpha = np.einsum("fkij,kjl,kl->fki", Ui, Z0i, self._h0)
+        self._beta = np.einsum("fkij,kjl,fkl->fki", Ui, Z0i, self._dh)
+        self._CU = U[:, :, self._rows, :] * lay.mean_gain
+        # the partial fractions must reproduce the direct solve (else: the spline of the table)
+        for x in (0.3, 0.9):
+            direct = np.linalg.solve(self._Z0[None] + x * self._dZ, (self._h0[None] + x * self._dh)[..., None])
+            direct = direct[..., 0][..., self._rows] * lay.mean_gain
+            pf = np.einsum("fkpn,fkn->fkp", self._CU, (self._alpha + x * self._beta) / (1.0 + x * self._lam))
+            rel = np.abs(pf - direct).max(axis=(1, 2)) / np.maximum(np.abs(direct).max(axis=(1, 2)), 1e-300)
+            self._affine &= rel < 1e-9
         # the healthy machine and the derivatives at s = 0 (second-order forward differences)
         self._M1_0, self._ML_0, self._m_0 = M[0, :, 0], M[0, :, 1:], m[0]
         e1, e2 = M[nb::2, :, 0], M[nb + 1 :: 2, :, 0]
@@ -843,6 +867,9 @@ class Diagnoser:
         D = self._nominal_floor(a)
         Ieff = self._information(a, D)
         self.efficient_information = Ieff
+        # the step that tells whether l rises from s = 0: a thousandth of the nominal CRB
+        crb = 1.0 / np.sqrt(np.clip(np.diag(Ieff), 1e-300, None))
+        self._eps_score = np.clip(1e-3 * crb, 1e-12, 1e-4)
         c1 = float(scipy.stats.norm.ppf(1 - self.false_alarm) ** 2)
         info = np.clip(np.diag(Ieff), 0.0, None)
         # observable: s = S_MAX would be detected with >= 50 % probability in the local approximation
@@ -897,10 +924,14 @@ class Diagnoser:
         return M.reshape((M.shape[0], -1) + M.shape[-2:])
 
     def _mean(self, fidx, s, fallback):
-        """The 1x means (len(fidx), K, p) of faults ``fidx`` at severities ``s`` (exact where affine)."""
-        Z = self._Z0[None] + s[:, None, None, None] * self._dZ[fidx]
-        h = self._h0[None] + s[:, None, None] * self._dh[fidx]
-        mu = np.linalg.solve(Z, h[..., None])[..., 0][..., self._rows] * self.layout.mean_gain
+        """The 1x means (len(fidx), K, p) of faults ``fidx`` at severities ``s`` (exact where affine).
+
+        With Z0^{-1} dZ = U diag(lambda) U^{-1} (per fault and speed, built once), (Z0 + s dZ)^{-1}
+        (h0 + s dh) = U diag(1 / (1 + s lambda)) U^{-1} Z0^{-1} (h0 + s dh): partial fractions in s.
+        """
+        sc = s[:, None, None]
+        num = self._alpha[fidx] + sc * self._beta[fidx]  # (H, K, n)
+        mu = np.einsum("hkpn,hkn->hkp", self._CU[fidx], num / (1.0 + sc * self._lam[fidx]))
         return np.where(self._affine[fidx][:, None, None], mu, fallback)
 
     def _l1x(self, st, fidx, s, a, D):
@@ -944,7 +975,7 @@ class Diagnoser:
         ML0 = self._ML_0.reshape((1, -1) + self._ML_0.shape[-2:])
         pw = st.Y.real**2 + st.Y.imag**2
         a_init = float(np.median(np.sum(pw, axis=1) / np.real(np.einsum("bpp->b", ML0[0]))))
-        D_init = np.maximum(1e-4 * np.median(pw, axis=0), st.floor)
+        D_init = np.maximum(1e-6 * np.median(pw, axis=0), st.floor)
         P = _local_powers(self._VL0, st.Y)
         a0, D0, _ = _fit_nuisance(
             self._XL0,
@@ -956,22 +987,49 @@ class Diagnoser:
         )
         return a0, D0
 
-    def _search(self, st, fidx, lo, hi, a, D, iters=30):
-        """Golden-section maximum of l_1x in u on [lo, hi] per fault (vectorised): (u, l)."""
-        gr = (math.sqrt(5) - 1) / 2
-        x1, x2 = hi - gr * (hi - lo), lo + gr * (hi - lo)
-        f1 = self._l1x(st, fidx, 1 - np.exp(-x1), a, D)[0]
-        f2 = self._l1x(st, fidx, 1 - np.exp(-x2), a, D)[0]
-        for _ in range(iters):
-            left = f1 > f2
-            hi = np.where(left, x2, hi)
-            lo = np.where(left, lo, x1)
-            keep_x, keep_f = np.where(left, x1, x2), np.where(left, f1, f2)
-            new_x = np.where(left, hi - gr * (hi - lo), lo + gr * (hi - lo))
-            fn = self._l1x(st, fidx, 1 - np.exp(-new_x), a, D)[0]
-            x1, f1 = np.where(left, new_x, keep_x), np.where(left, fn, keep_f)
-            x2, f2 = np.where(left, keep_x, new_x), np.where(left, keep_f, fn)
-        return np.where(f1 > f2, x1, x2), np.maximum(f1, f2)
+    def _search(self, st, fidx, lo, hi, a, D, rounds: int = 3, points: int = 8):
+        """Maximum of l_1x in u on [lo, hi] per fault (vectorised): (u, l).
+
+        ``rounds`` passes of ``points`` evaluations spread over the current bracket (all faults in one
+        call), each narrowing the bracket to the cells beside the best point, then the vertex of the
+        parabola through the best point and its neighbours (kept only if it does better).  A bracket
+        that starts at the boundary u = 0 is first spread geometrically from it: a well-observed fault
+        peaks at a severity far below the first grid cell.
+        """
+        n = fidx.size
+        lo, hi = np.asarray(lo, float).copy(), np.asarray(hi, float).copy()
+        lin = np.linspace(0.0, 1.0, points)
+        geo = np.concatenate([[0.0], np.geomspace(1e-9, 1.0, 2 * points - 1)])
+        at_zero = lo <= 0.0
+        for k in range(rounds):
+            if k == 0 and np.any(at_zero):
+                tt = np.where(at_zero[:, None], geo[None, :], np.linspace(0.0, 1.0, geo.size)[None, :])
+            else:
+                tt = np.broadcast_to(lin, (n, points))
+            npts = tt.shape[1]
+            x = lo[:, None] + (hi - lo)[:, None] * tt  # (n, points)
+            lv = self._l1x(
+                st, np.repeat(fidx, npts), 1 - np.exp(-x.ravel()), np.repeat(a, npts), np.repeat(D, npts, axis=0)
+            )[0].reshape(n, npts)
+            j = np.argmax(lv, axis=1)
+            r = np.arange(n)
+            jl, jh = np.maximum(j - 1, 0), np.minimum(j + 1, npts - 1)
+            best_x, best_l = x[r, j], lv[r, j]
+            xl, xh, ll, lh = x[r, jl], x[r, jh], lv[r, jl], lv[r, jh]
+            lo, hi = xl, xh
+        # parabola through (xl, ll), (best, best_l), (xh, lh)
+        with np.errstate(all="ignore"):
+            d1, d2 = best_x - xl, xh - best_x
+            num = d1**2 * (best_l - lh) - d2**2 * (best_l - ll)
+            den = d1 * (best_l - lh) + d2 * (best_l - ll)
+            vert = best_x - 0.5 * num / den
+        ok = np.isfinite(vert) & (vert > xl) & (vert < xh) & (den != 0)
+        if np.any(ok):
+            lv = self._l1x(st, fidx[ok], 1 - np.exp(-vert[ok]), a[ok], D[ok])[0]
+            better = lv > best_l[ok]
+            idx = np.flatnonzero(ok)[better]
+            best_x[idx], best_l[idx] = vert[ok][better], lv[better]
+        return best_x, best_l
 
     def _bracket(self, centre_u):
         """The grid cells on either side of u (the search bracket)."""
@@ -998,7 +1056,7 @@ class Diagnoser:
         )[0].reshape(F, G)
         rF = np.arange(F)
         A0, DD0 = np.repeat(a0, F), np.repeat(D0, F, axis=0)
-        l_eps = self._l1x(st, rF, np.full(F, 1e-7), A0, DD0)[0]
+        l_eps = self._l1x(st, rF, self._eps_score, A0, DD0)[0]
         at0 = (np.argmax(lg, axis=1) == 0) & (l_eps <= l0)  # maximum on the boundary s = 0
         j = np.argmax(lg, axis=1)
         lo, hi = self._u[np.maximum(j - 1, 0)], self._u[np.minimum(j + 1, G - 1)]
@@ -1015,8 +1073,10 @@ class Diagnoser:
         detected = T > threshold
         # each hypothesis at its own noise (the faulted machine's covariance), then refined there
         ahat, Dhat, fit = A0.copy(), DD0.copy(), l_hat.copy()
+        best = max(obs_idx, key=lambda i: Tf[i]) if obs_idx else 0
         if detected:
-            moved = np.flatnonzero(~at0)
+            # the isolated fault at its own noise; the other candidates stay at the healthy fit's
+            moved = np.array([best]) if not at0[best] else np.zeros(0, int)
             if moved.size:
                 V, X, wk = _local_rows(self._model_local(moved, s_hat[moved]), self.model_range, self._errL[None])
                 P = _local_powers(V, st.Y)
@@ -1025,7 +1085,6 @@ class Diagnoser:
                 um, lm = self._search(st, moved, lo, hi, am, Dm)
                 ahat[moved], Dhat[moved], u_hat[moved], fit[moved] = am, Dm, um, lm
                 s_hat = 1.0 - np.exp(-u_hat)
-        best = max(obs_idx, key=lambda i: Tf[i]) if obs_idx else 0
         lo_end, hi_end = np.full(F, np.nan), np.full(F, np.nan)
         want = list(range(F)) if intervals == "all" else ([best] if detected else [])
         if want:
@@ -1093,8 +1152,13 @@ class Diagnoser:
         dof = 2.0 * float(np.sum(1.0 - pad1)) - fitted  # the trusted directions of the 1x bins
         return {"statistic": chi, "dof": dof, "p_value": float(scipy.stats.chi2.sf(chi, dof))}
 
-    def _interval(self, st, fidx, u_hat, l_hat, a, D, iters=32):
-        """95 % profile-likelihood interval per fault: bisection in u on each side of u_hat."""
+    def _interval(self, st, fidx, u_hat, l_hat, a, D, rounds: int = 3, points: int = 8):
+        """95 % profile-likelihood interval per fault: where 2 (l_hat - l) crosses chi2_1(0.95), each side.
+
+        The crossing is bracketed between u_hat (inside) and the bound (outside, unless the bound is
+        itself inside: the interval then reaches it), narrowed by ``rounds`` passes of ``points``
+        evaluations in one call, and placed by linear interpolation in the last cell.
+        """
         half = 0.5 * _CHI2_95
         umax = self._u[-1]
         n = fidx.size
@@ -1102,16 +1166,31 @@ class Diagnoser:
         aa, DD = np.concatenate([a, a]), np.concatenate([D, D])
         target = np.concatenate([l_hat, l_hat]) - half
         inside = np.concatenate([u_hat, u_hat])
-        outside = np.concatenate([np.zeros(n), np.full(n, umax)])
-        l_end = self._l1x(st, ff, 1 - np.exp(-outside), aa, DD)[0]
-        reaches = l_end >= target  # still inside at the bound: the interval reaches it
-        for _ in range(iters):
-            mid = 0.5 * (inside + outside)
-            lm = self._l1x(st, ff, 1 - np.exp(-mid), aa, DD)[0]
-            ins = lm >= target
-            inside = np.where(ins, mid, inside)
-            outside = np.where(ins, outside, mid)
-        end = np.where(reaches, np.concatenate([np.zeros(n), np.full(n, umax)]), 0.5 * (inside + outside))
+        bound = np.concatenate([np.zeros(n), np.full(n, umax)])
+        l_end = self._l1x(st, ff, 1 - np.exp(-bound), aa, DD)[0]
+        reaches = l_end >= target
+        outside, l_out = bound.copy(), l_end.copy()
+        l_in = np.concatenate([l_hat, l_hat])
+        # the first pass spreads geometrically from u_hat: intervals are often tiny against the bracket
+        t = np.concatenate([[0.0], np.geomspace(1e-7, 1.0, points - 1)])
+        for k in range(rounds):
+            tt = t if k == 0 else np.linspace(0.0, 1.0, points)
+            x = inside[:, None] + (outside - inside)[:, None] * tt[None, :]
+            lv = self._l1x(
+                st, np.repeat(ff, points), 1 - np.exp(-x.ravel()), np.repeat(aa, points), np.repeat(DD, points, axis=0)
+            )[0].reshape(2 * n, points)
+            ins = lv >= target[:, None]
+            # the last point inside before the first point outside
+            first_out = np.argmax(~ins, axis=1)
+            first_out = np.where(np.any(~ins, axis=1), first_out, points - 1)
+            j = np.maximum(first_out - 1, 0)
+            r = np.arange(2 * n)
+            inside, l_in = x[r, j], lv[r, j]
+            outside, l_out = x[r, first_out], lv[r, first_out]
+        with np.errstate(all="ignore"):
+            frac = np.clip((l_in - target) / (l_in - l_out), 0.0, 1.0)
+        end = np.where(np.isfinite(frac), inside + frac * (outside - inside), inside)
+        end = np.where(reaches, bound, end)
         s_end = 1.0 - np.exp(-end)
         return s_end[:n], np.minimum(s_end[n:], S_MAX)
 
