@@ -41,44 +41,60 @@ rho(tau) = sum_n w_n w_{n+tau},
 probe noise the p - 1 other directions of a bin carry only the finite-record structure (the change
 of g across the window's kernel), orders of magnitude below the main one.  The 1x lines' information
 lies mostly in those directions, so a likelihood that models them approximately (a floor, a
-rank-one model plus a nugget) is not calibrated; the exact M_j has them right whatever the probe
-noise.  M_j is stored as its leading eigenpair (g_j, phase-continued along the severity grid) plus
-the Hermitian remainder R_j: interpolating g and R separately keeps the small directions to the
-accuracy of R itself.
+rank-one model plus a nugget: this module's first version) is not calibrated; the exact M_j has them
+right whatever the probe noise (tests/test_diagnosis.py checks it against 3000 simulated records).
+
+*Which directions are trusted*: the lag sum cancels from the size of R(0) down to the bin's power,
+so far above the resonances (200 Hz here) rounding leaves the weak directions unknown below ~1e-7
+of the main one (``window_covariances(return_error=True)`` bounds it; P is refined in extended
+precision).  A direction of a bin enters a likelihood only if its variance is at least
+``MODEL_RANGE`` (1e-6) of the bin's strongest and 100 times the rounding bound; the others are
+left out (the projected data and covariance keep the shape p, padded).  ``MODEL_RANGE`` is also
+how far the model is trusted: a model error of that relative size is not noise.  The covariances
+are interpolated in s through their Cholesky factors (cubic splines in u = -log(1 - s) of tables
+built once by :class:`Diagnoser`), which keeps them positive definite.
 
 Likelihood (complex Gaussian; per hypothesis theta = (fault, s))
 ---------------------------------------------------------------
-* The 1x bins, y_k ~ CN(m_k(theta), a M_k(theta) + D): l_1x(theta; a, D) =
-  -sum_k [log det Sigma_k + e_k^H Sigma_k^{-1} e_k], e_k = y_k - m_k.  The matrices are affine in
-  the faulted parameter (k, c and e enter linearly), so m_k(s) = C (Z0 + s dZ)^{-1} (h0 + s dh)
-  exactly (checked at build time; a spline of a table otherwise).  M_k(s) comes from cubic splines
-  in u = -log(1 - s) of tables built once (:class:`Diagnoser`).
-* The nuisance (a, D) under hypothesis theta maximises the local bins' Whittle likelihood
-  sum_j -[log det(a M_j(theta) + D) + y_j^H (a M_j + D)^{-1} y_j] (Fisher scoring on log a, log D,
-  D >= ``D_FLOOR`` times the median local power of its probe, a numerical floor only).  The local
-  bins are nearly independent of the 1x bins (Hann bins three apart are uncorrelated for white
-  noise), so the nuisance is a plug-in estimate; the 1x bins carry the fault.
+* The 1x bins, y_k ~ CN(m_k(theta), a M_k(theta) + D) in the trusted directions of the healthy
+  fit's covariance (the same projection for every hypothesis, so their likelihoods compare):
+  l_1x(theta; a, D) = -sum_k [log det Sigma_k + e_k^H Sigma_k^{-1} e_k], e_k = y_k - m_k; each
+  hypothesis' Sigma_k gets a nugget of 1e-2 ``MODEL_RANGE`` of its trace.  The matrices are affine
+  in the faulted parameter (k, c and e enter linearly), so m_k(s) = C (Z0 + s dZ)^{-1} (h0 + s dh)
+  exactly, evaluated as partial fractions in s (checked at build time; a spline of a table otherwise).
+* The nuisance (a, D) under hypothesis theta comes from the local bins: in the eigenbasis of each
+  bin's M_j(theta) the powers |v^H y_j|^2 have means a lambda + sum_q D_q |v_q|^2 exactly (lambda
+  below the rounding bound counted as 0, so D fills those directions); the exponential
+  quasi-likelihood of the powers is maximised by iteratively reweighted non-negative least squares,
+  then Fisher scoring on (log a, log D) from there and from the given start, the better kept (it is
+  not concave in D).  D >= ``D_FLOOR`` times the median local power of its probe, a numerical
+  floor only.  The local bins are nearly independent of the 1x bins (Hann bins three apart are
+  uncorrelated for white noise), so the nuisance is a plug-in estimate; the 1x bins carry the fault.
 
 Detection, isolation, sizing, "unknown"
 ---------------------------------------
 With the nuisance of the healthy machine (a0, D0), T_f = 2 (max_{0 <= s <= S_MAX} l_1x(f, s) -
-l_1x(none)) per fault (a grid scan, then a golden-section search in u) and T = max_f T_f.  With
-s >= 0 on the boundary, T is asymptotically max_f (Z_f^+)^2 with Z ~ N(0, R), R the correlation of
-the efficient scores at s = 0 (Fisher information of l_1x with the nuisance projected out), so
-P(T <= c) = Phi_R(sqrt(c), ..., sqrt(c)) (``scipy.stats.multivariate_normal.cdf``) = 1 - false_alarm
-gives the threshold c.  R depends on the ratio D / a; it is built at the nominal noise
-(``params.noise_intensity``, D = 0) and recomputed at the machine's (a0, D0) when T falls between
-the bounds that hold for any R (z_{1-alpha}^2 and the Bonferroni z_{1-alpha/F}^2).
+l_1x(none)) per fault (a grid scan, then passes of evaluations that narrow the bracket, the first
+spread geometrically from s = 0 when the best grid point is s = 0, and a parabola's vertex) and
+T = max_f T_f.  With s >= 0 on the boundary, T is asymptotically max_f (Z_f^+)^2 with Z ~ N(0, R),
+R the correlation of the efficient scores at s = 0 (Fisher information of l_1x with the nuisance
+projected out), so P(T <= c) = Phi_R(sqrt(c), ..., sqrt(c)) (``scipy.stats.multivariate_normal.cdf``)
+= 1 - false_alarm gives the threshold c.  R depends on the ratio D / a; it is built at the nominal
+noise (``params.noise_intensity``, D = 0) and recomputed at the machine's (a0, D0) when T falls
+between the bounds that hold for any R (z_{1-alpha}^2 and the Bonferroni z_{1-alpha/F}^2).
 
 A fault is *unobservable* with these probes when even s = ``S_MAX`` would be detected with less
 than 50 % probability (in the local approximation): it drops out of the max and is listed in
 ``Diagnosis.unobservable``.  Detected: the fault with the largest T_f.  Its severity is then refined
 at the nuisance re-estimated under that fault (the faulted machine's own noise covariance: the
-local bins' M_j at s_hat), with the 95 % interval {s : 2 (l_1x(s_hat) - l_1x(s)) <= chi2_1(0.95)}
-and a goodness-of-fit test at level ``false_alarm``: 2 sum_k e_k^H Sigma_k^{-1} e_k against chi2
-with 2 p K - 1 degrees of freedom.  If it fails (a response that no single fault explains -- two
-faults at once, a wrong baseline -- leaves residuals at the 1x lines), ``fault = "unknown"``,
-severity and interval NaN, and ``evidence`` says why.  Not detected: ``"none"`` with severity 0.
+local bins' M_j at s_hat) and in the directions of the 1x bins that its own covariance trusts (the
+healthy fit's D0 absorbs a faulted machine's misfit and can lift directions the faulted model does
+not know: judged there, a true c1 fault failed its fit test), with the 95 % interval
+{s : 2 (l_1x(s_hat) - l_1x(s)) <= chi2_1(0.95)} and a goodness-of-fit test at level
+``false_alarm``: 2 sum_k e_k^H Sigma_k^{-1} e_k against chi2 with 2 r - 1 degrees of freedom (r the
+trusted directions of all the 1x bins; 2 p K with probe noise).  If it fails (a response that no
+single fault explains -- two faults at once, a wrong baseline -- leaves residuals at the 1x lines),
+``fault = "unknown"``, severity and interval NaN, and ``evidence`` says why.  Not detected: ``"none"`` with severity 0.
 
 Limits (measured; see the tests and notebook 05)
 ------------------------------------------------
@@ -89,6 +105,11 @@ Limits (measured; see the tests and notebook 05)
   degrade with it.
 * The noise force's spectrum near each 1x line is used for the nuisance only: resonance shifts far
   from the speeds carry information this statistic does not use.
+* Measured false-alarm rates at nominal 5 % on healthy machines of the test simulator: 5.0 % on
+  1000 without probe noise, 4-7 % on 300-400 per layout with probe noise 0 to 1e-12 m^2 (one to
+  three speeds, 250 Hz to 1 kHz), the noise intensity within ~1 %.  One machine of the paper's
+  setting (10 speeds x 10 s at 1 kHz x 4 probes) takes ~30 ms (intervals="best": ~25 ms) on one
+  core; building its Diagnoser ~20 s.
 
 References: P. Whittle (1953), Ark. Mat. 2; the boundary GLRT: S. G. Self & K.-Y. Liang (1987),
 JASA 82; windowed periodograms: P. D. Welch (1967), IEEE Trans. Audio 15.
@@ -169,8 +190,8 @@ class Candidate:
     interval : (float, float)
         95 % profile-likelihood interval of s (NaN when not computed: ``intervals="best"``).
     fit : float
-        The 1x log-likelihood at s_hat (up to a constant shared by all hypotheses), at this
-        hypothesis' own nuisance for a detected machine, at the healthy one's otherwise.
+        The 1x log-likelihood at s_hat (up to a constant), at the healthy fit's nuisance and trusted
+        directions -- for the isolated fault of a detected machine at its own.
     statistic : float
         T_f = 2 (l_f(s_hat) - l_0) >= 0, at the healthy machine's nuisance.
     observable : bool
@@ -857,10 +878,10 @@ class Diagnoser:
         B1, pad1 = self._basis_1x(a, D)
         return _fisher_1x(self._M1_0, self._dM1, self._dm, a, D, B1, pad1, ML, self.model_range, self._errL)
 
-    def _basis_1x(self, a: float, D: np.ndarray):
-        """Trusted directions of the healthy machine's 1x bins at noise (a, D)."""
+    def _basis_1x(self, a: float, D: np.ndarray, M1: np.ndarray | None = None):
+        """Trusted directions of the 1x bins M1 (K, p, p; the healthy machine's by default) at noise (a, D)."""
         floor = _ROUNDING_MARGIN * a * self._err_k
-        return _basis(a * self._M1_0 + np.diag(D)[None], self.model_range, floor)
+        return _basis(a * (self._M1_0 if M1 is None else M1) + np.diag(D)[None], self.model_range, floor)
 
     def _build_threshold(self) -> None:
         a = self.params.noise_intensity * self.layout.fs
@@ -1074,22 +1095,29 @@ class Diagnoser:
         # each hypothesis at its own noise (the faulted machine's covariance), then refined there
         ahat, Dhat, fit = A0.copy(), DD0.copy(), l_hat.copy()
         best = max(obs_idx, key=lambda i: Tf[i]) if obs_idx else 0
-        if detected:
-            # the isolated fault at its own noise; the other candidates stay at the healthy fit's
-            moved = np.array([best]) if not at0[best] else np.zeros(0, int)
-            if moved.size:
-                V, X, wk = _local_rows(self._model_local(moved, s_hat[moved]), self.model_range, self._errL[None])
-                P = _local_powers(V, st.Y)
-                am, Dm, _ = _fit_nuisance(X, P, wk, A0[moved], DD0[moved], st.floor)
-                lo, hi = self._bracket(u_hat[moved])
-                um, lm = self._search(st, moved, lo, hi, am, Dm)
-                ahat[moved], Dhat[moved], u_hat[moved], fit[moved] = am, Dm, um, lm
-                s_hat = 1.0 - np.exp(-u_hat)
+        st_best = st
+        if detected and not at0[best]:
+            # the isolated fault at its own noise and in the directions its own covariance trusts (the
+            # healthy fit's D0 absorbs a faulted machine's misfit and can lift directions that the
+            # faulted machine's model does not know); the other candidates stay at the healthy fit's
+            moved = np.array([best])
+            V, X, wk = _local_rows(self._model_local(moved, s_hat[moved]), self.model_range, self._errL[None])
+            P = _local_powers(V, st.Y)
+            am, Dm, _ = _fit_nuisance(X, P, wk, A0[moved], DD0[moved], st.floor)
+            B_best, pad_best = self._basis_1x(float(am[0]), Dm[0], self._model_1x(moved, s_hat[moved])[0][0])
+            st_best = replace(st, B1=B_best, pad1=pad_best)
+            lo, hi = self._bracket(u_hat[moved])
+            um, lm = self._search(st_best, moved, lo, hi, am, Dm)
+            ahat[moved], Dhat[moved], u_hat[moved], fit[moved] = am, Dm, um, lm
+            s_hat = 1.0 - np.exp(-u_hat)
         lo_end, hi_end = np.full(F, np.nan), np.full(F, np.nan)
-        want = list(range(F)) if intervals == "all" else ([best] if detected else [])
-        if want:
-            w = np.array(want)
+        others = [i for i in range(F) if i != best] if intervals == "all" else []
+        if others:
+            w = np.array(others)
             lo_end[w], hi_end[w] = self._interval(st, w, u_hat[w], fit[w], ahat[w], Dhat[w])
+        if intervals == "all" or detected:
+            w = np.array([best])
+            lo_end[w], hi_end[w] = self._interval(st_best, w, u_hat[w], fit[w], ahat[w], Dhat[w])
         obs = set(self.observable)
         cands = {
             f: Candidate(
@@ -1117,8 +1145,9 @@ class Diagnoser:
                 **common,
             )
         fb = FAULTS[best]
-        chi = float(self._l1x(st, [best], s_hat[best : best + 1], ahat[best : best + 1], Dhat[best : best + 1])[1][0])
-        gof = self._gof_dict(chi, 1, pad1)
+        sl = slice(best, best + 1)
+        chi = float(self._l1x(st_best, [best], s_hat[sl], ahat[sl], Dhat[sl])[1][0])
+        gof = self._gof_dict(chi, 1, st_best.pad1)
         if gof["p_value"] < self.false_alarm:
             return Diagnosis(
                 detected=True,

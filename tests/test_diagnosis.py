@@ -150,6 +150,32 @@ def test_clear_faults_are_isolated_and_sized(dg, fault, severity):
     assert lo <= severity <= hi or abs(d.severity - severity) < 3 * (hi - lo), (d.severity, d.interval)
 
 
+@pytest.fixture(scope="module")
+def dg_bearing():
+    """The bearing probes y1, z1 at 20 and 200 Hz, 2 s at 1 kHz: above the modes only one direction of
+    each 1x bin is trusted for the healthy machine."""
+    return Diagnoser(rotorlib.Parameters(), "paper", ("y1", "z1"), (20.0, 200.0), 1000.0, 2000, false_alarm=0.01)
+
+
+@pytest.mark.parametrize("fault, severity", [("c1", 0.3), ("c2", 0.6), ("k2", 0.5)])
+def test_the_true_fault_passes_its_fit_test_and_its_interval_covers(dg_bearing, fault, severity):
+    """Without probe noise the healthy fit's D0 absorbs a faulted machine's misfit and lifts directions
+    of the 1x bins that the faulted model does not know; judged there, the true fault's fit failed
+    (12 machines: 3 "unknown" for c1 at 0.3, 5 for c2 at 0.6, fit p-values near 0.03; in the paper's
+    full setting nearly every c1 machine from 0.3 to 0.6).  The isolated fault is judged in the
+    directions its own covariance trusts: at most 2 of 12 "unknown" (nominal 1 %), fit p-values with a
+    median above 0.15 (uniform: 0.5), at least 9 intervals covering the true severity (nominal 95 %)."""
+    p = rotorlib.apply_fault(rotorlib.Parameters(), fault, severity)
+    recs = independent_records(p, 12, 31, dofs=("y1", "z1"), speeds=(20.0, 200.0), fs=1000.0, duration=2.0)
+    ds = [dg_bearing.diagnose(r, intervals="best") for r in recs]
+    assert all(d.detected for d in ds)
+    names = [d.fault for d in ds]
+    assert names.count("unknown") <= 2 and set(names) <= {fault, "unknown"}, [d.evidence for d in ds]
+    assert np.median([d.gof["p_value"] for d in ds]) > 0.15, [d.gof for d in ds]
+    covered = sum(d.interval[0] <= severity <= d.interval[1] for d in ds if d.fault == fault)
+    assert covered >= 9, [(d.severity, d.interval) for d in ds]
+
+
 def test_unbalance_is_sized_to_a_few_percent(dg):
     p = rotorlib.apply_fault(rotorlib.Parameters(), "unbalance", 0.2)
     d = dg.diagnose(independent_records(p, 1, 3)[0])
@@ -242,8 +268,10 @@ def test_false_alarm_rate_on_1000_healthy_machines_without_probe_noise_is_calibr
     """The GLRT threshold from false_alarm: on 1000 healthy machines with no probe noise (the hard case:
     the 1x lines are then known far better in the weak noise directions than in the main one) the rate
     has a binomial 95 % interval covering the nominal 5 %, and the noise intensity is estimated without
-    bias.  Two speeds x 2 s at 250 Hz keep this near a minute; notebook 05 measures the full setting."""
-    speeds, fs, dur = (20.0, 60.0), 250.0, 2.0
+    bias.  20 Hz (weak directions down to 1e-6 of the main one) and 200 Hz (far above the modes, where
+    rounding limits what the exact covariance knows: trusting those directions gave 0/150 false alarms
+    and W 10 % low) x 2 s at 1 kHz keep this near a minute; notebook 05 measures the full setting."""
+    speeds, fs, dur = (20.0, 200.0), 1000.0, 2.0
     small = Diagnoser(rotorlib.Parameters(), "paper", DOFS, speeds, fs, int(fs * dur), false_alarm=0.05)
     recs = independent_records(rotorlib.Parameters(), 1000, 2024, speeds=speeds, fs=fs, duration=dur)
     k, ci, W = _false_alarm_rate(small, recs)
