@@ -1050,7 +1050,50 @@ class Diagnoser:
             better = lv > best_l[ok]
             idx = np.flatnonzero(ok)[better]
             best_x[idx], best_l[idx] = vert[ok][better], lv[better]
-        return best_x, best_l
+        return self._polish(st, fidx, best_x, best_l, a, D, 0.5 * (xh - xl))
+
+    def _polish(self, st, fidx, x, l, a, D, h, iters: int = 8):
+        """Newton steps on l(u) from central differences whose spacing follows the peak's width.
+
+        The bracket passes place a maximum to a fraction of the last cell; a peak much narrower than
+        that (10 s at ten speeds: a CRB of ~1e-6 against a cell of ~1e-3) is not quadratic over the
+        cell and its vertex can miss by many widths.  Each step evaluates l at u +- h, moves to the
+        vertex of that parabola (within the last cell, kept if it does better), and sets h to twice the
+        width 1 / sqrt(-l'') it measured (at most an eighth of h), until a step is below 5 % of a
+        width measured over at most four widths.  Interior maxima only.
+        """
+        umax = self._u[-1]
+        x, l = x.copy(), l.copy()
+        h = np.maximum(np.asarray(h, float) * np.ones_like(x), 1e-12)
+        reach = h.copy()  # the maximum lies within the last cell: no step leaves it
+        active = (x - h > 0.0) & (x + h < umax)
+        for _ in range(iters):
+            idx = np.flatnonzero(active)
+            if idx.size == 0:
+                break
+            k, hh, xi = idx.size, h[idx], x[idx]
+            f2, a2, D2 = np.concatenate([fidx[idx]] * 2), np.concatenate([a[idx]] * 2), np.concatenate([D[idx]] * 2)
+            lv = self._l1x(st, f2, 1 - np.exp(-np.concatenate([xi - hh, xi + hh])), a2, D2)[0]
+            lm, lp = lv[:k], lv[k:]
+            c = (lp - 2.0 * l[idx] + lm) / hh**2
+            g = (lp - lm) / (2.0 * hh)
+            concave = c < 0
+            step = np.clip(np.where(concave, -g / np.where(concave, c, -1.0), 0.0), -reach[idx], reach[idx])
+            xn = xi + step
+            ln = self._l1x(st, fidx[idx], 1 - np.exp(-xn), a[idx], D[idx])[0]
+            # the best of the vertex and the two probes
+            cand_x = np.stack([xn, xi - hh, xi + hh])
+            cand_l = np.stack([ln, lm, lp])
+            j = np.argmax(cand_l, axis=0)
+            r = np.arange(k)
+            better = cand_l[j, r] > l[idx]
+            x[idx[better]], l[idx[better]] = cand_x[j, r][better], cand_l[j, r][better]
+            width = np.where(concave, 1.0 / np.sqrt(np.where(concave, -c, 1.0)), hh)
+            done = concave & (np.abs(step) < 0.05 * width) & (hh <= 4.0 * width)
+            # shrink at least 8-fold: a width measured over a spacing far above it is not the peak's
+            h[idx] = np.clip(np.minimum(2.0 * width, hh / 8.0), 1e-12, None)
+            active[idx] = ~done & (x[idx] - h[idx] > 0.0) & (x[idx] + h[idx] < umax)
+        return x, l
 
     def _bracket(self, centre_u):
         """The grid cells on either side of u (the search bracket)."""

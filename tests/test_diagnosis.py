@@ -176,6 +176,20 @@ def test_the_true_fault_passes_its_fit_test_and_its_interval_covers(dg_bearing, 
     assert covered >= 9, [(d.severity, d.interval) for d in ds]
 
 
+def test_a_peak_far_narrower_than_the_grid_is_found():
+    """The bracket passes place a maximum to a fraction of the last cell; on a coarse grid (or with
+    the paper's 10 s at ten speeds, where the unbalance's width is ~1e-6 against a cell of ~1e-3)
+    its parabola missed the peak by ~1e-3 and every machine came out "unknown".  Newton steps whose
+    spacing follows the measured width find it: the unbalance (its 1x covariance does not change with
+    e, so a grid of 5 interpolates it exactly) sized to its interval, which covers, and the fit passes."""
+    coarse = Diagnoser(rotorlib.Parameters(), "paper", DOFS, SPEEDS, FS, N, false_alarm=0.01, grid=5)
+    p = rotorlib.apply_fault(rotorlib.Parameters(), "unbalance", 0.3)
+    ds = [coarse.diagnose(r, intervals="best") for r in independent_records(p, 8, 31)]
+    assert [d.fault for d in ds] == ["unbalance"] * 8, [d.evidence for d in ds]
+    assert sum(d.interval[0] <= 0.3 <= d.interval[1] for d in ds) >= 6, [(d.severity, d.interval) for d in ds]
+    assert all(abs(d.severity - 0.3) < 3 * (d.interval[1] - d.interval[0]) for d in ds)
+
+
 def test_unbalance_is_sized_to_a_few_percent(dg):
     p = rotorlib.apply_fault(rotorlib.Parameters(), "unbalance", 0.2)
     d = dg.diagnose(independent_records(p, 1, 3)[0])
