@@ -47,9 +47,14 @@ right whatever the probe noise (tests/test_diagnosis.py checks it against 3000 s
 *Which directions are trusted*: the lag sum cancels from the size of R(0) down to the bin's power,
 so far above the resonances (200 Hz here) rounding leaves the weak directions unknown below ~1e-7
 of the main one (``window_covariances(return_error=True)`` bounds it; P is refined in extended
-precision).  A direction of a bin enters a likelihood only if its variance is at least
-``MODEL_RANGE`` (1e-6) of the bin's strongest and 100 times the rounding bound; the others are
-left out (the projected data and covariance keep the shape p, padded).  ``MODEL_RANGE`` is also
+precision).  The directions of a bin are the probes' *innovations*, the probes taken quietest
+first (each probe's part not predicted by the quieter ones); one enters a likelihood only if its
+variance is at least ``MODEL_RANGE`` (1e-6) of its own probe's variance and 100 times the rounding
+bound; the others are left out (the projected data and covariance keep the shape p, padded).
+Judged against the bin's strongest direction instead (the disk's motion), a bearing probe's weak
+directions were lost when the disk probes were added: all four probes saw k1, k2, c1, c2 9-50 times
+worse than y1, z1 alone.  Now a set trusts every direction its quieter probes trust (not every
+subset's: y1, y2 alone sees k1 a little better than all four).  ``MODEL_RANGE`` is also
 how far the model is trusted: a model error of that relative size is not noise.  The covariances
 are interpolated in s through their Cholesky factors (cubic splines in u = -log(1 - s) of tables
 built once by :class:`Diagnoser`), which keeps them positive definite.
@@ -105,11 +110,15 @@ Limits (measured; see the tests and notebook 05)
   degrade with it.
 * The noise force's spectrum near each 1x line is used for the nuisance only: resonance shifts far
   from the speeds carry information this statistic does not use.
-* Measured false-alarm rates at nominal 5 % on healthy machines of the test simulator: 5.0 % on
-  1000 without probe noise, 4-7 % on 300-400 per layout with probe noise 0 to 1e-12 m^2 (one to
-  three speeds, 250 Hz to 1 kHz), the noise intensity within ~1 %.  One machine of the paper's
-  setting (10 speeds x 10 s at 1 kHz x 4 probes) takes ~30 ms (intervals="best": ~25 ms) on one
-  core; building its Diagnoser ~20 s.
+* Measured false-alarm rates on healthy machines: 5.2 % at nominal 5 % on 1000 of the test
+  simulator without probe noise (20 and 200 Hz, 2 s at 1 kHz), 4-7 % on 300-400 per layout with
+  probe noise 0 to 1e-12 m^2, the noise intensity within ~1 %; 0.96 % at nominal 1 % on the 1670
+  healthy machines of the benchmark's 10 000-machine campaign in the paper's setting.
+* The trusted directions depend on the order of the probes' noise: a set keeps what its quieter
+  probes keep, not what every subset keeps (under the reading en all four probes see k1 2.5 times
+  less well than y1, z1 alone).
+* One machine of the paper's setting (10 speeds x 10 s at 1 kHz x 4 probes) takes ~25 ms
+  (intervals="best": ~22 ms) on one core; building its Diagnoser ~12 s.
 
 References: P. Whittle (1953), Ark. Mat. 2; the boundary GLRT: S. G. Self & K.-Y. Liang (1987),
 JASA 82; windowed periodograms: P. D. Welch (1967), IEEE Trans. Audio 15.
@@ -164,8 +173,8 @@ S_MAX = 0.98
 D_FLOOR = 1e-12
 #: Local bins (all speeds together) that estimate the noise intensity and the probes' noise.
 LOCAL_BINS = 480
-#: The model is trusted to this fraction of each bin's strongest noise direction (60 dB): weaker
-#: directions (see the module docstring) are left out of every likelihood.
+#: The model is trusted to this fraction of each probe's own noise variance (60 dB): innovations
+#: weaker than that (see the module docstring) are left out of every likelihood.
 MODEL_RANGE = 1e-6
 NOISE_MODELS = ("zoh", "continuous")
 INTERVALS = ("all", "best")
@@ -432,15 +441,39 @@ def _diag(x: np.ndarray) -> np.ndarray:
 
 # --------------------------------------------------------------------------- likelihoods
 def _basis(S: np.ndarray, model_range: float, floor: Any = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Orthonormal basis (..., p, p) of the directions of S where the model is trusted, and the pad.
+    """Basis (..., p, p) of the directions of S where the model is trusted, and the pad.
 
-    The eigenvectors of S (Hermitian PSD stacks) with eigenvalue >= ``model_range`` times the largest
-    and >= ``floor`` (broadcast over the stack: what rounding leaves unknown) are kept, the others
-    zeroed; ``pad`` (..., p) is 1 for a dropped direction (its place in the projected covariance
-    holds 1 and in the projected data 0, so every stack keeps the shape p).
+    The probes are taken in the order of their variance, quietest first, and each contributes its
+    *innovation*: its part not predicted by the quieter ones (the Cholesky factor L of the reordered
+    S; innovation k has variance L_kk^2).  An innovation is kept when L_kk^2 >= ``model_range``
+    times its probe's own variance -- that fraction of what the probe sees, not of the bin's
+    strongest direction, so a bearing probe is not judged against the disk's motion, and a set of
+    probes keeps every innovation that its quieter subsets keep -- and when its unit-variance
+    direction v (a row of L^-1) has 1 >= ``floor`` |v|^2 (broadcast over the stack: what rounding
+    leaves unknown, in S's units).  Kept columns v, dropped ones zeroed; ``pad`` (..., p) is 1 for a
+    dropped direction (its place in the projected covariance holds 1 and in the projected data 0,
+    so every stack keeps the shape p).  The basis is not orthonormal: likelihood ratios,
+    chi-squares and the Fisher information do not depend on the basis of the kept subspace.
     """
-    lam, V = np.linalg.eigh(0.5 * (S + np.conj(np.swapaxes(S, -1, -2))))
-    keep = (lam >= model_range * lam[..., -1:]) & (lam >= np.asarray(floor)[..., None])
+    S = 0.5 * (S + np.conj(np.swapaxes(S, -1, -2)))
+    d = np.real(np.einsum("...pp->...p", S))
+    order = np.argsort(d, axis=-1, kind="stable")  # quietest probe first
+    P = np.zeros(S.shape, dtype=float)  # permutation: (P x)_k = x_order[k]
+    np.put_along_axis(P, order[..., :, None], 1.0, axis=-1)
+    Sp = P @ S @ np.swapaxes(P, -1, -2)
+    dp = np.real(np.einsum("...pp->...p", Sp))
+    # rounding can leave the exact covariances a little indefinite: eigenvalues raised to 1e-14 of
+    # the largest, below every rounding floor (_ROUNDING_MARGIN x 4 eps |R(0)| at least)
+    lam, U = np.linalg.eigh(Sp)
+    lam = np.maximum(lam, 1e-14 * lam[..., -1:])
+    Sp = (U * lam[..., None, :]) @ np.conj(np.swapaxes(U, -1, -2))
+    L = np.linalg.cholesky(0.5 * (Sp + np.conj(np.swapaxes(Sp, -1, -2))))
+    lkk2 = np.abs(np.einsum("...pp->...p", L)) ** 2
+    # rows of L^-1 P: the unit-variance innovations in the original probe coordinates
+    Linv = np.linalg.inv(L)
+    V = np.conj(np.swapaxes(Linv @ P, -1, -2))  # columns v_k with v_k^H S v_k = 1
+    length2 = np.sum(np.abs(V) ** 2, axis=-2)
+    keep = (lkk2 >= model_range * dp) & (1.0 >= np.asarray(floor)[..., None] * length2)
     return V * keep[..., None, :], (~keep).astype(float)
 
 
@@ -779,6 +812,10 @@ class Diagnoser:
         Severity grid points per fault on [0, S_MAX] (uniform in u = -log(1 - s)).
     local_bins : int
         Local bins over all speeds for the nuisance (:data:`LOCAL_BINS`).
+    model_range : float in (0, 1)
+        How far the model is trusted (:data:`MODEL_RANGE`): an innovation of a bin (a probe's part not
+        predicted by its quieter probes) enters the likelihood only with at least this fraction of
+        its probe's own variance.
     """
 
     def __init__(

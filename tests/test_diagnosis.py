@@ -15,9 +15,11 @@ import numpy as np
 import pytest
 import scipy.linalg
 import scipy.stats
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 
 import rotorlib
-from rotorlib.diagnosis import Diagnoser, cramer_rao, detectable_severity, fisher_information
+from rotorlib.diagnosis import Diagnoser, _basis, cramer_rao, detectable_severity, fisher_information
 
 FS = 500.0
 DURATION = 2.0
@@ -387,6 +389,42 @@ def test_fisher_information_is_the_curvature_of_the_expected_log_likelihood(dg):
         I = fisher_information("k2", s0, dofs=DOFS, speeds_hz=SPEEDS, duration=DURATION, fs=FS, measurement_noise=mn)
         # fisher_information projects the nuisance out (a few per cent here); the curvature holds it fixed
         assert I[f, f] == pytest.approx(curvature, rel=0.05), mn
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=hst.integers(0, 2**32 - 1), p=hst.integers(2, 5), rank=hst.integers(1, 5), q=hst.integers(1, 4))
+def test_a_set_of_probes_trusts_every_direction_its_quieter_probes_trust(seed, p, rank, q):
+    """_basis keeps the innovations of the probes taken quietest first: the trusted directions of
+    the q quietest probes alone (embedded with zeros) lie in the span of the whole set's -- for any
+    covariance, however coherent (rank 1 .. p) and whatever the probes' scales (six decades)."""
+    q = min(q, p - 1)
+    rng = np.random.default_rng(seed)
+    G = rng.standard_normal((p, min(rank, p))) + 1j * rng.standard_normal((p, min(rank, p)))
+    G *= 10.0 ** rng.uniform(-3, 0, p)[:, None]
+    S = G @ G.conj().T + 1e-9 * np.diag(rng.uniform(0, 1, p)) * np.abs(np.diag(G @ G.conj().T)).max()
+    quiet = np.argsort(np.real(np.diag(S)))[:q]
+    Bq, padq = _basis(S[np.ix_(quiet, quiet)], 1e-6)
+    B, pad = _basis(S, 1e-6)
+    kept = B[:, pad == 0]
+    Q, _ = np.linalg.qr(kept)
+    for v in Bq[:, padq == 0].T:
+        full = np.zeros(p, complex)
+        full[quiet] = v
+        resid = full - Q @ (Q.conj().T @ full)
+        assert np.linalg.norm(resid) <= 1e-8 * np.linalg.norm(full)
+    # and the kept directions are S-orthonormal: v^H S v = 1, the rest zero
+    np.testing.assert_allclose(kept.conj().T @ S @ kept, np.eye(kept.shape[1]), atol=1e-6)
+
+
+def test_all_four_probes_see_at_least_what_the_bearing_probes_see():
+    """The CRB with y1, y2, z1, z2 is no worse than with the bearing probes y1, z1 alone, for every
+    fault (pt-BR, the paper's ten speeds, 10 s at 1 kHz).  With the trusted directions judged against
+    each bin's strongest (the disk's motion) it was 9-50 times worse for k1, k2, c1, c2."""
+    kw = dict(speeds_hz=rotorlib.Parameters().speeds_hz, duration=10.0, fs=1000.0)
+    for f in rotorlib.FAULTS:
+        two = cramer_rao(f, 0.1, dofs=("y1", "z1"), **kw)
+        four = cramer_rao(f, 0.1, dofs=DOFS, **kw)
+        assert four <= 1.01 * two, (f, four, two)
 
 
 def test_k1_is_unobservable_at_the_disk_in_the_pt_br_reading():
