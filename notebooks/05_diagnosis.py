@@ -112,8 +112,8 @@ warnings.filterwarnings("ignore", "(divide by zero|invalid value) encountered", 
 # other directions hold only what the finite, windowed record adds -- orders of magnitude less.
 # `rotorlib.diagnose` computes the covariance of every bin it uses *exactly* for the finite record
 # (`rotorlib.diagnosis.window_covariances`: the lag sum of the sampled system's autocovariance
-# against the window's), keeps the directions the model is trusted in (down to 1e-6 of the
-# strongest: `MODEL_RANGE`), and
+# against the window's), keeps the directions the model is trusted in (each probe's part not
+# predicted by the quieter probes, down to 1e-6 of that probe's own noise: `MODEL_RANGE`), and
 #
 # * estimates the noise intensity and the probes' noise from the bins beside each 1x line, under
 #   each hypothesis (the faulted machine's own noise covariance, not the healthy one's);
