@@ -17,6 +17,7 @@ empty axes).
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import os
@@ -135,9 +136,36 @@ def savefig(
     with matplotlib.rc_context({"svg.hashsalt": SVG_HASHSALT}):
         for fmt in formats:
             target = stem.with_name(f"{stem.name}.{fmt}")
-            _atomic_write(target, "wb", lambda fh, fmt=fmt: fig.savefig(fh, format=fmt, metadata=metadata[fmt]))
+            if fmt == "svg":
+                buf = io.BytesIO()
+                fig.savefig(buf, format="svg", metadata=metadata["svg"])
+                data = canonical_svg_ids(buf.getvalue())
+                _atomic_write(target, "wb", lambda fh, data=data: fh.write(data))
+            else:
+                _atomic_write(target, "wb", lambda fh, fmt=fmt: fig.savefig(fh, format=fmt, metadata=metadata[fmt]))
             written.append(target)
     return written
+
+
+# matplotlib names clip paths, markers, hatches and images by a hash of their full-precision
+# coordinates: a 1e-13 difference in an axes' box (another CPU's rounding) renames them
+_SVG_HASH_ID = re.compile(rb'(id="|url\(#|href="#)((?:p|m|h|image)[0-9a-f]{10})(?=[")])')
+
+
+def canonical_svg_ids(svg: bytes) -> bytes:
+    """The SVG with matplotlib's hashed ids (``p``/``m``/``h``/``image`` + 10 hex digits, in ``id``,
+    ``url(#...)`` and ``href``) renamed in order of first appearance (``p`` -> ``p-1``, ...): the
+    file then depends on what is drawn, not on rounding below the coordinates it prints."""
+    names: dict[bytes, bytes] = {}
+
+    def rename(match: re.Match) -> bytes:
+        old = match.group(2)
+        if old not in names:
+            prefix = old[:-10]
+            names[old] = prefix + b"-" + str(sum(k[:-10] == prefix for k in names) + 1).encode()
+        return match.group(1) + names[old]
+
+    return _SVG_HASH_ID.sub(rename, svg)
 
 
 _TEMPORARY = re.compile(r"^\..+\.(\d+)\.[^.]+\.tmp$")

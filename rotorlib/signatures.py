@@ -478,7 +478,9 @@ def largest_changes(normal, faulted, count: int = 3) -> np.ndarray:
 
     ``normal`` and ``faulted`` are (D, V) arrays of amplitudes (or complex responses) of D probes
     at V speeds; a column's change is the largest |20 log10(|faulted| / |normal|)| over its probes
-    (a halving and a doubling count alike).  Ties keep the lower column.
+    (a halving and a doubling count alike).  Ties keep the lower column: changes are compared to
+    1e-9 dB, so that an exact tie (an unbalance fault scales every 1x amplitude alike) does not
+    fall to rounding, which differs from one CPU to another.
     """
     a = np.atleast_2d(np.abs(np.asarray(normal)))
     b = np.atleast_2d(np.abs(np.asarray(faulted)))
@@ -487,5 +489,5 @@ def largest_changes(normal, faulted, count: int = 3) -> np.ndarray:
     count = check_int("count", count, minimum=1)
     with np.errstate(divide="ignore", invalid="ignore"):
         change = np.nan_to_num(np.abs(20 * np.log10(b / a)), nan=0.0, posinf=np.inf).max(axis=0)
-    order = np.argsort(-change, kind="stable")[:count]
+    order = np.argsort(-np.round(change, 9), kind="stable")[:count]
     return np.sort(order)

@@ -16,6 +16,28 @@ def _figure():
     return fig
 
 
+def test_svg_does_not_depend_on_rounding_below_what_it_prints(tmp_path):
+    """matplotlib hashes an axes' full-precision box into its clip-path id (and a marker's path into
+    its id): two boxes 1e-14 apart -- another CPU's rounding -- printed alike gave other ids, so
+    the committed SVGs changed on a fresh machine.  The ids are renamed in order of appearance, and
+    every reference still names an id of the file."""
+    import re
+
+    data = []
+    for run, shift in enumerate((0.0, 1e-14)):
+        with plots.style():
+            fig = plt.figure()
+            ax = fig.add_axes((0.1 + shift, 0.1, 0.8, 0.8 - shift))
+            ax.plot([0, 1, 2], [1, 3, 2], "o-")
+        data.append(output.savefig(fig, tmp_path / f"run{run}" / "fig", formats=("svg",))[0].read_bytes())
+        plt.close(fig)
+    assert data[0] == data[1]
+    ids = set(re.findall(rb'id="([^"]+)"', data[0]))
+    refs = set(re.findall(rb'(?:url\(#|href="#)([^")]+)', data[0]))
+    assert refs and refs <= ids, refs - ids
+    assert b'id="p-1"' in data[0] and b'id="m-1"' in data[0]
+
+
 def test_same_figure_same_bytes_and_no_dated_metadata(tmp_path):
     digests = []
     for run in range(2):

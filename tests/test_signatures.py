@@ -244,6 +244,16 @@ def test_spectrum_note_reads_the_sweep_settings():
     )
 
 
+def test_largest_changes_does_not_let_rounding_break_an_exact_tie():
+    """An unbalance fault scales every 1x amplitude by the same factor: the tie must keep the lower
+    speeds, not fall to the last bits (the orbits of notebook 02 moved to other speeds on another CPU)."""
+    rng = np.random.default_rng(4)
+    normal = rng.uniform(1e-6, 1e-4, (2, 10))
+    for _ in range(20):
+        faulted = normal * 1.9 * (1.0 + 4e-16 * rng.standard_normal(normal.shape))
+        assert signatures.largest_changes(normal, faulted, count=3).tolist() == [0, 1, 2]
+
+
 def test_largest_changes_ranks_speeds_by_the_larger_change_of_any_probe_in_db():
     normal = np.array([[1.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]])
     faulted = np.array([[1.1, 0.5, 1.0, 1.0], [1.0, 1.0, 1.0, 2.0]])  # a halving and a doubling count alike
