@@ -393,14 +393,15 @@ def _noise_systems(plist: Sequence[Parameters], model: str, lay: _Layout, noise_
     return d.Phi, Q, rows, systems
 
 
-def _bin_models(plist, model, lay, noise_model) -> tuple[np.ndarray, np.ndarray]:
+def _bin_models(plist, model, lay, noise_model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """M (H, K, 1 + L, p, p): the exact covariance per unit a of the 1x and local bins of each set,
-    and its rounding bound (H, K) (:func:`window_covariances`)."""
-    Phi, Q, rows, _ = _noise_systems(plist, model, lay, noise_model)
+    its rounding bound (H, K) (:func:`window_covariances`), and the 1x means (H, K, p) of
+    :func:`_means` (from the same assembled systems)."""
+    Phi, Q, rows, systems = _noise_systems(plist, model, lay, noise_model)
     K = lay.speeds_hz.size
     bins = np.tile(lay.bins, (len(plist), 1))
     M, err = window_covariances(Phi, Q, rows, bins, lay.n_samples, return_error=True)
-    return M.reshape((len(plist), K) + M.shape[1:]), err.reshape(len(plist), K)
+    return M.reshape((len(plist), K) + M.shape[1:]), err.reshape(len(plist), K), _means(systems, lay)
 
 
 def _dynamic_stiffness(plist: Sequence[Parameters], model: str, lay: _Layout) -> tuple[np.ndarray, np.ndarray]:
@@ -413,20 +414,21 @@ def _dynamic_stiffness(plist: Sequence[Parameters], model: str, lay: _Layout) ->
     return Z.reshape(len(plist), Om.size, n, n), h.reshape(len(plist), Om.size, n)
 
 
-def _means(plist: Sequence[Parameters], model: str, lay: _Layout) -> np.ndarray:
-    """The 1x bins' means (H, K, p): unbalance steady state at the probes times the Hann gain."""
+def _means(systems: Sequence[Any], lay: _Layout) -> np.ndarray:
+    """The 1x bins' means (H, K, p) of the systems (H K: each parameter set at every speed, as
+    :func:`_noise_systems` assembles them): unbalance steady state at the probes times the Hann gain."""
     Om = 2.0 * np.pi * lay.speeds_hz
-    systems = [assemble(p, w, model=model) for p in plist for w in Om]
+    H = len(systems) // Om.size
     rows = [systems[0].dof_index(d) for d in lay.dofs]
     stack = {k: np.stack([getattr(s, k) for s in systems]) for k in ("M", "P", "Q", "H")}
-    qh = unbalance_amplitudes_stack(stack["M"], stack["P"], stack["Q"], stack["H"], np.tile(Om, len(plist)))
-    return (qh[:, rows] * lay.mean_gain).reshape(len(plist), Om.size, len(rows))
+    qh = unbalance_amplitudes_stack(stack["M"], stack["P"], stack["Q"], stack["H"], np.tile(Om, H))
+    return (qh[:, rows] * lay.mean_gain).reshape(H, Om.size, len(rows))
 
 
-def _cholesky(M: np.ndarray) -> np.ndarray:
-    """Lower Cholesky factors of Hermitian PSD stacks, eigenvalues raised to 1e-13 of the largest (rounding)."""
+def _cholesky(M: np.ndarray, floor: float = 1e-13) -> np.ndarray:
+    """Lower Cholesky factors of Hermitian PSD stacks, eigenvalues raised to ``floor`` of the largest (rounding)."""
     lam, V = np.linalg.eigh(0.5 * (M + np.conj(np.swapaxes(M, -1, -2))))
-    lam = np.maximum(lam, 1e-13 * lam[..., -1:])
+    lam = np.maximum(lam, floor * lam[..., -1:])
     M = (V * lam[..., None, :]) @ np.conj(np.swapaxes(V, -1, -2))
     return np.linalg.cholesky(0.5 * (M + np.conj(np.swapaxes(M, -1, -2))))
 
@@ -464,10 +466,7 @@ def _basis(S: np.ndarray, model_range: float, floor: Any = 0.0) -> tuple[np.ndar
     dp = np.real(np.einsum("...pp->...p", Sp))
     # rounding can leave the exact covariances a little indefinite: eigenvalues raised to 1e-14 of
     # the largest, below every rounding floor (_ROUNDING_MARGIN x 4 eps |R(0)| at least)
-    lam, U = np.linalg.eigh(Sp)
-    lam = np.maximum(lam, 1e-14 * lam[..., -1:])
-    Sp = (U * lam[..., None, :]) @ np.conj(np.swapaxes(U, -1, -2))
-    L = np.linalg.cholesky(0.5 * (Sp + np.conj(np.swapaxes(Sp, -1, -2))))
+    L = _cholesky(Sp, 1e-14)
     lkk2 = np.abs(np.einsum("...pp->...p", L)) ** 2
     # rows of L^-1 P: the unit-variance innovations in the original probe coordinates
     Linv = np.linalg.inv(L)
@@ -858,11 +857,10 @@ class Diagnoser:
         F, G = len(FAULTS), s.size
         plist = [self.params] + [apply_fault(self.params, f, float(x)) for f in FAULTS for x in s[1:]]
         plist += [apply_fault(self.params, f, h) for f in FAULTS for h in (_EPS_DIFF, 2 * _EPS_DIFF)]
-        M, err = _bin_models(plist, self.model, lay, self.noise_model)  # (H, K, 1 + L, p, p), (H, K)
+        M, err, m = _bin_models(plist, self.model, lay, self.noise_model)  # (H, K, 1 + L, p, p), (H, K), (H, K, p)
         # rounding bound per speed (the largest over the tables) and per local bin
         self._err_k = err.max(axis=0)
         self._errL = np.repeat(self._err_k, lay.local.shape[1])
-        m = _means(plist, self.model, lay)  # (H, K, p)
         nb = 1 + F * (G - 1)
 
         def table(X):
@@ -1481,10 +1479,9 @@ def _fisher_at(
         central.append(c)
         steps = (s0 - _EPS_DIFF, s0 + _EPS_DIFF) if c else (s0 + _EPS_DIFF, s0 + 2 * _EPS_DIFF)
         plist += [_machine(params, {**base_s, f: x}) for x in steps]
-    M, err = _bin_models(plist, model, lay, noise_model)
+    M, err, m = _bin_models(plist, model, lay, noise_model)
     err_k = err.max(axis=0)
     errL = np.repeat(err_k, lay.local.shape[1])
-    m = _means(plist, model, lay)
     M1, m1 = M[:, :, 0], m
     A, B = slice(1, None, 2), slice(2, None, 2)
     cen = np.array(central)[:, None, None]
