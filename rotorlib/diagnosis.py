@@ -520,18 +520,17 @@ def _loglik_1x(M1, m, y1, a, D, B, pad):
     return -np.sum(logdet + quad, axis=1), 2.0 * np.sum(quad, axis=1)
 
 
-def _fit_nuisance(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
+def _fit_nuisance(X, P, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
     """(a, D) of the local bins, per hypothesis: the quasi-likelihood of :func:`_fit_once`, maximised
     by iteratively reweighted non-negative least squares (:func:`_irls`: each step a convex problem,
     so no local maximum traps it -- Fisher scoring from a poor start does get trapped, a large D
     standing in for the weak directions), then polished by :func:`_fit_once` from there."""
     H = a0.shape[0]
-    a_ls, D_ls = _irls(X, P, w, a0, D0, floor)
+    a_ls, D_ls = _irls(X, P, a0, D0, floor)
     # and Fisher scoring from the given start: the better of the two
     a, D, lik = _fit_once(
         np.concatenate([X, X]),
         np.concatenate([P, P]),
-        np.concatenate([w, w]),
         np.concatenate([a_ls, a0]),
         np.concatenate([D_ls, D0]),
         floor,
@@ -542,7 +541,7 @@ def _fit_nuisance(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
     return a[best], D[best], lik[best]
 
 
-def _irls(X, P, w, a0, D0, floor, iters: int = 12, rtol: float = 1e-6):
+def _irls(X, P, a0, D0, floor, iters: int = 12, rtol: float = 1e-6):
     """Iteratively reweighted least squares of P on X with theta >= 0 (``scipy.optimize.nnls``):
     the weights are the inverse squared fitted means (the exponential quasi-likelihood's); a starting
     (a, D) per hypothesis, D at least ``floor``."""
@@ -552,7 +551,7 @@ def _irls(X, P, w, a0, D0, floor, iters: int = 12, rtol: float = 1e-6):
         mu = np.maximum(X[h] @ np.concatenate([a0[h : h + 1], D0[h]]), 1e-300)
         th_old = None
         for _ in range(iters):
-            sw = np.sqrt(w[h]) / np.maximum(mu, 1e-300)
+            sw = 1.0 / np.maximum(mu, 1e-300)
             A = X[h] * sw[:, None]
             sc = np.maximum(np.max(np.abs(A), axis=0), 1e-300)
             th, _ = scipy.optimize.nnls(A / sc, P[h] * sw)
@@ -567,7 +566,7 @@ def _irls(X, P, w, a0, D0, floor, iters: int = 12, rtol: float = 1e-6):
     return a, np.maximum(out[:, 1:], floor)
 
 
-def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
+def _fit_once(X, P, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
     """(a, D) from the local bins' powers in the trusted eigen-directions of their model, per hypothesis.
 
     In the eigenbasis v of a bin's M_j (eigenvalues lambda), the power P = |v^H y|^2 has mean
@@ -575,7 +574,7 @@ def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
     variables (exact when D = 0) the quasi-likelihood sum -(log mu + P / mu) is maximised by Fisher
     scoring on (log a, log D) with step halving (D >= ``floor``; a parameter at its floor with the
     gradient pointing down stays there).  X (H, R, 1 + p) holds the rows [lambda, |v_q|^2], P (H, R)
-    the powers, w (H, R) 1 for a trusted direction and 0 otherwise; a0 (H,), D0 (H, p) start the
+    the powers (a direction below the rounding bound has lambda = 0); a0 (H,), D0 (H, p) start the
     iteration; stops when a step gains less than ``tol`` in log-likelihood.  Returns a (H,), D (H, p), l (H,).
     """
     H, p = D0.shape
@@ -586,7 +585,7 @@ def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
 
     def lik_of(idx, th):
         mu = np.maximum((X[idx] @ np.exp(th)[:, :, None])[..., 0], 1e-300)
-        return -np.sum(w[idx] * (np.log(mu) + P[idx] / mu), axis=1), mu
+        return -np.sum(np.log(mu) + P[idx] / mu, axis=1), mu
 
     lik, mu = lik_of(np.arange(H), th)
     act = np.arange(H)  # the hypotheses still moving
@@ -594,9 +593,8 @@ def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
         t, m_ = th[act], mu[act]
         ex = np.exp(t)
         Xs = X[act] * ex[:, None, :]  # d mu / d log theta
-        wa = w[act]
-        grad = ((wa * (P[act] - m_) / m_**2)[:, None, :] @ Xs)[:, 0]
-        fis = np.swapaxes(Xs * (wa / m_**2)[..., None], 1, 2) @ Xs
+        grad = (((P[act] - m_) / m_**2)[:, None, :] @ Xs)[:, 0]
+        fis = np.swapaxes(Xs / m_[..., None] ** 2, 1, 2) @ Xs
         pinned = (t <= lo + 1e-9) & (grad < 0)
         f = np.where(pinned[:, :, None] | pinned[:, None, :], 0.0, fis)
         f[:, dg, dg] = np.where(pinned, 1.0, f[:, dg, dg] * (1.0 + 1e-10) + 1e-300)
@@ -622,7 +620,7 @@ def _fit_once(X, P, w, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
 
 
 def _local_rows(ML, model_range, err):
-    """Eigen-directions of the local bins' models ML (H, B, p, p): V (H, B, p, p), X (H, B p, 1 + p), w (H, B p)."""
+    """Eigen-directions of the local bins' models ML (H, B, p, p): V (H, B, p, p) and X (H, B p, 1 + p)."""
     lam, V = np.linalg.eigh(0.5 * (ML + np.conj(np.swapaxes(ML, -1, -2))))
     H, B, p = lam.shape
     # eigenvalues below _NUMERIC_RANGE of the bin's strongest are rounding, not model: there only the
@@ -631,7 +629,7 @@ def _local_rows(ML, model_range, err):
     trusted = (lam >= min(model_range, _NUMERIC_RANGE) * lam[..., -1:]) & (lam >= _ROUNDING_MARGIN * err[..., None])
     lam = np.where(trusted, lam, 0.0)
     X = np.concatenate([lam[..., None], np.swapaxes(np.abs(V) ** 2, -1, -2)], axis=-1)
-    return V, X.reshape(H, B * p, 1 + p), np.ones((H, B * p))
+    return V, X.reshape(H, B * p, 1 + p)
 
 
 def _local_powers(V, Y):
@@ -640,12 +638,12 @@ def _local_powers(V, Y):
     return (z.real**2 + z.imag**2).reshape(V.shape[0], -1)
 
 
-def _info_local(X, w, a, D):
+def _info_local(X, a, D):
     """Fisher information (1 + p, 1 + p) of (log a, log D) in the local bins' quasi-likelihood."""
     ex = np.concatenate([[a], D])
     mu = np.maximum(X @ ex, 1e-300)
     Xs = X * ex[None, :]
-    return np.einsum("r,rk,rl->kl", w / mu**2, Xs, Xs)
+    return np.einsum("r,rk,rl->kl", 1.0 / mu**2, Xs, Xs)
 
 
 def _fisher_1x(M1, dM1, dm, a, D, B1, pad1, ML=None, model_range=None, errL=None, kappa=KAPPA_HANN):
@@ -667,8 +665,8 @@ def _fisher_1x(M1, dM1, dm, a, D, B1, pad1, ML=None, model_range=None, errL=None
     dmp = np.einsum("kpr,tkp->tkr", np.conj(B1), dm)
     I[:T, :T] += 2.0 * np.real(np.einsum("ikp,kpq,jkq->ij", np.conj(dmp), Si, dmp))
     if ML is not None:
-        _, X, w = _local_rows(ML[None], model_range, errL[None])
-        I[T:, T:] += _info_local(X[0], w[0], a, D) / kappa
+        _, X = _local_rows(ML[None], model_range, errL[None])
+        I[T:, T:] += _info_local(X[0], a, D) / kappa
     A, Bm, Cn = I[:T, :T], I[:T, T:], I[T:, T:]
     return A - Bm @ np.linalg.pinv(Cn, rcond=1e-12, hermitian=True) @ Bm.T
 
@@ -905,7 +903,7 @@ class Diagnoser:
         self._dm = (-3.0 * m[0][None] + 4.0 * m[nb::2] - m[nb + 1 :: 2]) / (2 * _EPS_DIFF)
         # the healthy machine's local bins in their trusted directions (the same for every machine)
         MLf = self._ML_0.reshape((1, -1) + self._ML_0.shape[-2:])
-        self._VL0, self._XL0, self._wL0 = _local_rows(MLf, self.model_range, self._errL[None])
+        self._VL0, self._XL0 = _local_rows(MLf, self.model_range, self._errL[None])
 
     def _information(self, a: float, D: np.ndarray) -> np.ndarray:
         """Efficient information (F, F) of the fault directions at s = 0 for noise (a, D)."""
@@ -1036,7 +1034,6 @@ class Diagnoser:
         a0, D0, _ = _fit_nuisance(
             self._XL0,
             P,
-            self._wL0,
             np.array([max(a_init, 1e-300)]),
             D_init[None],
             st.floor,
@@ -1179,9 +1176,9 @@ class Diagnoser:
             # healthy fit's D0 absorbs a faulted machine's misfit and can lift directions that the
             # faulted machine's model does not know); the other candidates stay at the healthy fit's
             moved = np.array([best])
-            V, X, wk = _local_rows(self._model_local(moved, s_hat[moved]), self.model_range, self._errL[None])
+            V, X = _local_rows(self._model_local(moved, s_hat[moved]), self.model_range, self._errL[None])
             P = _local_powers(V, st.Y)
-            am, Dm, _ = _fit_nuisance(X, P, wk, A0[moved], DD0[moved], st.floor)
+            am, Dm, _ = _fit_nuisance(X, P, A0[moved], DD0[moved], st.floor)
             B_best, pad_best = self._basis_1x(float(am[0]), Dm[0], self._model_1x(moved, s_hat[moved])[0][0])
             st_best = replace(st, B1=B_best, pad1=pad_best)
             lo, hi = self._bracket(u_hat[moved])
