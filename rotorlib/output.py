@@ -157,12 +157,14 @@ def canonical_svg_ids(svg: bytes) -> bytes:
     ``url(#...)`` and ``href``) renamed in order of first appearance (``p`` -> ``p-1``, ...): the
     file then depends on what is drawn, not on rounding below the coordinates it prints."""
     names: dict[bytes, bytes] = {}
+    counts: dict[bytes, int] = {}
 
     def rename(match: re.Match) -> bytes:
         old = match.group(2)
         if old not in names:
             prefix = old[:-10]
-            names[old] = prefix + b"-" + str(sum(k[:-10] == prefix for k in names) + 1).encode()
+            counts[prefix] = counts.get(prefix, 0) + 1
+            names[old] = prefix + b"-" + str(counts[prefix]).encode()
         return match.group(1) + names[old]
 
     return _SVG_HASH_ID.sub(rename, svg)
