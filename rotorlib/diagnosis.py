@@ -594,7 +594,7 @@ def _fit_once(X, P, a0, D0, floor, iters: int = 30, tol: float = 1e-2):
         ex = np.exp(t)
         Xs = X[act] * ex[:, None, :]  # d mu / d log theta
         grad = (((P[act] - m_) / m_**2)[:, None, :] @ Xs)[:, 0]
-        fis = np.swapaxes(Xs / m_[..., None] ** 2, 1, 2) @ Xs
+        fis = np.swapaxes(Xs * (1.0 / m_**2)[..., None], 1, 2) @ Xs
         pinned = (t <= lo + 1e-9) & (grad < 0)
         f = np.where(pinned[:, :, None] | pinned[:, None, :], 0.0, fis)
         f[:, dg, dg] = np.where(pinned, 1.0, f[:, dg, dg] * (1.0 + 1e-10) + 1e-300)
