@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 import scipy.stats
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as hst
 
 import rotorlib
@@ -393,6 +393,7 @@ def test_fisher_information_is_the_curvature_of_the_expected_log_likelihood(dg):
 
 @settings(max_examples=60, deadline=None)
 @given(seed=hst.integers(0, 2**32 - 1), p=hst.integers(2, 5), rank=hst.integers(1, 5), q=hst.integers(1, 4))
+@example(seed=290700164, p=3, rank=1, q=1)  # rank one: an innovation 1e-6 of its probe, near the floor
 def test_a_set_of_probes_trusts_every_direction_its_quieter_probes_trust(seed, p, rank, q):
     """_basis keeps the innovations of the probes taken quietest first: the trusted directions of
     the q quietest probes alone (embedded with zeros) lie in the span of the whole set's -- for any
@@ -412,8 +413,11 @@ def test_a_set_of_probes_trusts_every_direction_its_quieter_probes_trust(seed, p
         full[quiet] = v
         resid = full - Q @ (Q.conj().T @ full)
         assert np.linalg.norm(resid) <= 1e-8 * np.linalg.norm(full)
-    # and the kept directions are S-orthonormal: v^H S v = 1, the rest zero
-    np.testing.assert_allclose(kept.conj().T @ S @ kept, np.eye(kept.shape[1]), atol=1e-6)
+    # and the kept directions are S-orthonormal (v^H S v = 1, the rest zero) up to the eigenvalue
+    # floor of 1e-14 lambda_max that _basis adds before its Cholesky factor: |v_i| |v_j| times that
+    dev = np.abs(kept.conj().T @ S @ kept - np.eye(kept.shape[1]))
+    norms = np.linalg.norm(kept, axis=0)
+    assert np.all(dev <= 1e-14 * np.linalg.eigvalsh(S)[-1] * np.outer(norms, norms) + 1e-9), dev
 
 
 def test_all_four_probes_see_at_least_what_the_bearing_probes_see():
